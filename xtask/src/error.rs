@@ -71,6 +71,15 @@ pub enum Error {
         /// What plotters said.
         message: String,
     },
+    /// `cargo xtask tidy` could not read the workspace (its manifest or
+    /// `cargo metadata`).
+    #[error("{path}: {message}")]
+    Tidy {
+        /// The file concerned.
+        path: PathBuf,
+        /// What went wrong.
+        message: String,
+    },
     /// The worker thread pool could not be built.
     #[error("thread pool: {0}")]
     ThreadPool(String),

@@ -22,6 +22,8 @@ Tasks:
   validate [--out FILE] [--keep-log FILE] [--from-log FILE]
               run the whole test suite and write docs/validation.md
               (every validation check, its tolerance and measured error)
+  tidy        check module docs, dependency direction, docs/ARCHITECTURE.md's
+              code map, docs without history, results pages' commands
   help        print this help
 
 `cargo xtask <TASK> --help` for a task's options.
@@ -109,6 +111,8 @@ enum Task {
         #[arg(long, conflicts_with = "keep_log")]
         from_log: Option<PathBuf>,
     },
+    /// Check the repository's structure and docs (xtask/src/tidy.rs).
+    Tidy,
 }
 
 fn print_reports(dir: &std::path::Path, r: &sweep::reports::ReportSummary) {
@@ -282,6 +286,19 @@ fn run(task: Task) -> Result<ExitCode, xtask::Error> {
                 ExitCode::FAILURE
             })
         }
+        Task::Tidy => {
+            let failures = xtask::tidy::tidy(&validate::workspace_root())?;
+            for f in &failures {
+                println!("{f}");
+            }
+            if failures.is_empty() {
+                println!("tidy: clean");
+                Ok(ExitCode::SUCCESS)
+            } else {
+                println!("tidy: {} failures", failures.len());
+                Ok(ExitCode::FAILURE)
+            }
+        }
     }
 }
 
@@ -292,7 +309,7 @@ fn main() -> ExitCode {
             print!("{HELP}");
             return ExitCode::SUCCESS;
         }
-        Some("sweep" | "merge" | "validate") => {}
+        Some("sweep" | "merge" | "validate" | "tidy") => {}
         Some(other) => {
             eprintln!("error: unknown task `{other}`\n\n{HELP}");
             return ExitCode::from(2);

@@ -9,8 +9,9 @@
 //! ```
 //!
 //! `alpha = 1` is pure wave synchronisation, `alpha = 0` pure heave
-//! compensation. Per thesis-notes, `alpha` is **zero when the payload is
-//! fully submerged and one when it is clear of the water**. Its argument is
+//! compensation. `alpha` is **zero when the payload is
+//! fully submerged and one when it is clear of the water** (docs/theory.md,
+//! C22). Its argument is
 //! the payload bottom's clearance `c` above the local surface (positive
 //! clear): with the payload height `h_p` the normalised position is
 //! `x = clamp((c + h_p) / h_p, 0, 1)` (eq. 4.9's `z / h_p` with `z` the

@@ -25,20 +25,17 @@
 //!
 //! `blended` takes the gain's rate analytically instead of differencing
 //! the gain: a backward difference divides any small jump of the measured
-//! clearance by the time step. In the full runner the wave kinematics are
-//! re-anchored at the moving payload every other step, each time moving the
-//! measured surface elevation by up to a few mm; differenced, that gave
-//! alternating one-step rate-reference spikes of 0.6 m/s (winch
-//! acceleration 128 m/s^2 with velocity feed-forward, thesis-ss5 seed 3,
-//! smooth-step shape). The rates are those along the heave-compensated
-//! path, `cdot = -pdot* - zetadot`, `ddot = pdot*`: the law's own wave
-//! term's rate is left out of `cdot` on purpose. Including it (e.g. through
-//! the measured payload rate) closes a loop of gain `alpha' kappa zeta`
-//! from the rate reference back into itself, which diverges from step to
-//! step where that gain exceeds 1 (crests above `h_p / max alpha'`: 1.67 m
-//! for the smooth-step on the 2.5 m sphere; one thesis-ss5 run reached
-//! 5.6e5 m/s^2). So the rate is the derivative of the position form up to
-//! `alpha' kappa zeta wdot`, which the winch's position loop takes up.
+//! clearance (the runner moves the wave kinematics' anchor with the
+//! payload, which shifts the measured surface by millimetres) by the time
+//! step. The rates are those along the heave-compensated path,
+//! `cdot = -pdot* - zetadot`, `ddot = pdot*`: the law's own wave term's
+//! rate is left out of `cdot` on purpose. Including it (e.g. through the
+//! measured payload rate) closes a loop of gain `alpha' kappa zeta` from
+//! the rate reference back into itself, which diverges from step to step
+//! where that gain exceeds 1 (crests above `h_p / max alpha'`: 1.67 m for
+//! the smooth-step on the 2.5 m sphere). So the rate is the derivative of
+//! the position form up to `alpha' kappa zeta wdot`, which the winch's
+//! position loop takes up; docs/control.md ("Blending") has the numbers.
 //! The slope discontinuities of the thesis's gains (the linear `alpha` at
 //! both splash-zone boundaries, `kappa` at `h_v`) still step the rate.
 

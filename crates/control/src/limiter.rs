@@ -34,7 +34,7 @@ pub struct ActuatorLimits {
     /// Drum radius, m (needed only with a torque limit).
     pub drum_radius_m: f64,
     /// Drum inertia about its axis, kg m^2 (needed only with a torque limit;
-    /// thesis eq. 5.14, whose `I` is the drum's, see thesis-notes).
+    /// thesis eq. 5.14, whose `I` is the drum's: docs/theory.md, C10).
     pub drum_inertia_kg_m2: f64,
     /// Lowest allowed position, m (stroke or payout end).
     pub position_min_m: f64,

@@ -5,7 +5,7 @@
 //! that slides along the A-frame (horizontal, in the swing plane) and is
 //! held to the crane-tip point `x0` by a spring `k` and damper `d`; the
 //! pendulum has its own friction `b`. With the **corrected** kinetic energy
-//! (thesis-notes item 2: `v^2 = xdot^2 + 2 xdot thetadot l cos(theta) + l^2
+//! (docs/theory.md C4: `v^2 = xdot^2 + 2 xdot thetadot l cos(theta) + l^2
 //! thetadot^2`, eqs. 3.26-3.28) Lagrange's equations give 3.41-3.42 as
 //! printed, to which we add the wheel's own mass `m_w`:
 //!
@@ -23,7 +23,7 @@
 //! Vertical acceleration of the crane tip enters as an effective gravity
 //! `g + a_tip_up`. The payload position relative to the wheel is eq. 3.43,
 //! its acceleration eq. 3.45 with the corrected term `- l theta'^2
-//! sin(theta)` (thesis-notes item 3). The wire length is held constant
+//! sin(theta)` (docs/theory.md C5). The wire length is held constant
 //! within a step (no `l'` terms).
 //!
 //! **Tuning.** For a light wheel and a weak spring the wheel is a pure

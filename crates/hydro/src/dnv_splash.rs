@@ -3,57 +3,14 @@
 //! the splash zone, the slack sling criterion and the snap load.
 //! Exposed as `liftsim dnv-splash`.
 //!
-//! **Provenance (checked three times).** What the stored public copies of
-//! the standard actually show:
-//!
-//! - 4.3.1 - 4.3.2 text (1library.net article "hydrodynamic forces - lifting
-//!   through wave zone", a text copy of the April 2011 edition): the scope of
-//!   the simplified method; the Tz range, whose own equation is lost in the
-//!   copy but whose guidance note "Hmax = 1.8 Hs = lambda/7, lambda = g Tz^2 /
-//!   2 pi" with `g = 9.81` fixes the lower bound (below); "Tz values with
-//!   increments of 1.0 s are in most cases sufficient" (used by
-//!   [`dnv_splash_tz_sweep`]); "Tp = 1.4 Tz" for a PM spectrum; and 4.3.2.3,
-//!   which allows period-independent kinematics valid above an acceptance
-//!   limit on Tz. The acceptance limit and those kinematic equations are
-//!   equation images and are lost in every copy.
-//! - `F_total = max(F_static-max + F_hyd, F_static-max + F_snap)` and
-//!   `DAF = F_total / (M g)` (en.wikipedia.org "Dynamic amplification
-//!   factor", citing DNV-RP-H103 April 2011).
-//! - The slack sling limit of 90 % of the static weight was confirmed from a
-//!   secondary source in the first look-up; the later ones did not find it
-//!   again.
-//! - Qualitative only (A. Hosaas, Subsea 7, "Engineering optimization by
-//!   using the Simplified Method for Lifting through the Splash Zone", slides
-//!   of 2 Dec 2010, ja.scribd.com/document/383015087): the characteristic
-//!   force is built from exactly four terms - slamming impact, varying
-//!   buoyancy, mass and drag force -, all from the relative motion of object
-//!   and water particles, which comes from the water particles' motion and
-//!   the crane tip's motion; slamming acts upwards only. This matches the
-//!   structure below but gives no equation.
-//!
-//! The equations of 4.3.3 - 4.3.9 and 4.7 could **not** be retrieved as text
-//! in any of the three look-ups (the third, ~50 queries over stored pages,
-//! documentation, issue threads and public code, tried DNVGL-RP-N103 2017
-//! copies on studylib.net, the February 2014 edition on docplayer.net, the
-//! April 2009/2010/2011 editions on kupdf, scribd, cupdf, pdfslide, vdocument,
-//! abcdocz and docslib, a Nemotron-CC-Math transcription, the DNV slides by
-//! T. Boe (2007, 2009, 2012), the Hosaas slides, Sarkar & Gudmestad OMAE2010-
-//! 20489, UiS and NTNU theses, and code search for implementations: every
-//! stored copy holds only its opening pages or loses the equation images,
-//! and the only code found - one Python repository - uses other formulas
-//! than the standard's). They are implemented as this project knows them
-//! from the standard and stay flagged `(eq. not verified)` below; the
-//! sub-clause numbers above 4.3.2 are unconfirmed too. What the tests can
-//! and do check instead is the physics each formula stands for: the
-//! kinematics against linear deep-water (Airy) theory computed by crate
-//! `waves` (`crates/cli/tests/it/cli_dnv_splash.rs`), the snap load
-//! against a time integration of the mass-spring impact
-//! (`crates/hydro/tests/dnv_splash.rs`). That shows the formulas are the
-//! physics they claim, not that DNV prints them so. For the same reason the
-//! period-independent kinematics (4.3.2.3 / 4.3.4.3) and the snap-velocity
-//! formula (4.7) are not implemented: `snap_velocity_m_s` is an input.
-//! Each formula is simple enough to check against a copy of the standard in
-//! a minute; `docs/hydro.md` lists them side by side.
+//! **Equations not verified.** The public copies of the standard give the
+//! text of 4.3.1-4.3.2 and the DAF, but not the equations of 4.3.3-4.3.9
+//! and 4.7: those are implemented as this project knows them and are
+//! flagged `(eq. not verified)` below. The tests check the physics each
+//! formula stands for (Airy kinematics from crate `waves`, the snap load
+//! against an integrated impact), not that DNV prints it so; the
+//! period-independent kinematics (4.3.2.3) and the snap velocity (4.7) are
+//! not implemented. `docs/hydro.md` gives the sources and every formula.
 //!
 //! Symbols follow DNV: `M` mass in air, `V` displaced volume relative to the
 //! still water level, `A33` heave added mass, `v_c` hook lowering velocity,

@@ -4,7 +4,7 @@
 //!   `S(w) = (5/16) Hs^2 wp^4 w^-5 exp(-1.25 (wp/w)^4)`, `wp = 2 pi / Tp`;
 //!   also from `wp` directly (the thesis's Table 5.1 gives `wp`: its
 //!   "average period (omega_0)" column is the peak frequency, see
-//!   thesis-notes.md).
+//!   docs/theory.md, C12).
 //! * The ITTC / MSS "modified Pierson-Moskowitz" parametrisations by the
 //!   mean period T1, the zero-crossing period Tz or the modal period T0
 //!   ([`ModifiedPmPeriod`]). They are the same two-parameter family

@@ -4,7 +4,7 @@
 //! * [`wire`]: `k(l) = E A / l`, damping, no compression, static
 //!   elongation, MBL and SWL (thesis 3.16-3.17).
 //! * [`winch`]: drum inertia (the thesis's J = 15 700 kg m^2 is the
-//!   drum's, thesis-notes item 5), motor speed loop (the thesis's
+//!   drum's, docs/theory.md C10), motor speed loop (the thesis's
 //!   kv = 25 000, kp = 15 and how they are read), limits on speed,
 //!   acceleration, torque and power with saturation flags and counters.
 //! * [`lift`]: the integrated system (payload position and velocity,

@@ -25,7 +25,7 @@ use crate::error::Error;
 /// A point-mass payload.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PayloadSpec {
-    /// Mass in air, kg (thesis: 21 000, see thesis-notes on the sphere).
+    /// Mass in air, kg (thesis: 21 000; its density: docs/theory.md C9).
     pub mass_kg: f64,
 }
 

@@ -70,7 +70,7 @@ pub struct DrumSpec {
     /// Effective radius at the wire's line of action, m (thesis: 1).
     pub radius_m: f64,
     /// Moment of inertia about its axis, kg m^2 (including the motor
-    /// reduced to the drum; thesis eq. 5.14 with thesis-notes item 5:
+    /// reduced to the drum; thesis eq. 5.14 read as docs/theory.md C10 says:
     /// 15 700, the drum's, not the payload's).
     pub inertia_kg_m2: f64,
     /// Wire length the drum holds, m.

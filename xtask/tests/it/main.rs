@@ -4,4 +4,5 @@
 mod cli;
 mod sim_runner;
 mod sweep;
+mod tidy;
 mod validation_doc;

@@ -160,7 +160,7 @@ fn prediction_recovers_most_of_the_efficiency_lost_to_a_half_second_delay() {
     let with_pred = residual_with_delay(true);
     println!("residual/tip RMS: delayed {lost:.4}, with prediction {with_pred:.4}");
     // efficiency = 1 - residual; the delay loses `lost`, prediction must
-    // recover at least half of it (issue 5), here far more.
+    // recover at least half of it, here far more.
     assert!(lost > 0.3);
     assert!(with_pred < 0.5 * lost);
     assert!(with_pred < 0.05);

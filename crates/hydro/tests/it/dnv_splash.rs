@@ -33,8 +33,7 @@ fn example() -> SplashInput {
 
 #[test]
 fn simplified_method_matches_hand_calculation() {
-    // Hand calculation (each line from the previous, g = 9.81, rho = 1025;
-    // re-checked after the second DNV look-up, which changed no formula):
+    // Hand calculation (each line from the previous, g = 9.81, rho = 1025):
     // Tz range: sqrt(25.2 pi * 2 / 9.81) = sqrt(16.1406) = 4.0175 s <= 2 pi <= 13 -> in range.
     // zeta_a = 0.9 * 2 = 1.8 m.
     // decay = exp(-4 pi^2 * 0.981 / ((2 pi)^2 * 9.81)) = exp(-0.1) = 0.904837418.

@@ -21,7 +21,7 @@ fn stiffness_and_static_elongation_against_hand_formula() {
         measured: (k - k_hand()).abs() / k_hand(),
         at_most: 1e-12,
     );
-    assert!((k - 8.25e6).abs() / 8.25e6 < 1e-3); // thesis-notes: 8.25e6 N/m
+    assert!((k - 8.25e6).abs() / 8.25e6 < 1e-3); // E A / l, thesis eq. 5.13: 8.25e6 N/m
     let f = M_KG * G;
     assert!((wire.static_elongation_m(f, L_M) - f / k_hand()).abs() < 1e-15);
 
