@@ -1,4 +1,4 @@
-//! The whole reference lowering (issue 6, "Speed"): the bundled
+//! The whole reference lowering (docs/performance.md): the bundled
 //! `thesis-ss5` scenario (Pierson-Moskowitz Hs 3 m, 200 wave components,
 //! RAO vessel, fixed crane tip, elastic wire, winch, splash-zone hydro)
 //! run for 300 s simulated at the accuracy-validated time step 0.01 s
@@ -40,8 +40,9 @@ fn scenario(mode: &str, dt_s: f64) -> Scenario {
 }
 
 /// The engine for `s`; with `anchor_interval` the wave anchor is moved
-/// exactly every that many steps (the scheme before the following anchor,
-/// for comparison) instead of following the payload every step.
+/// exactly every that many steps (an alternative to the anchor that
+/// follows the payload, to measure its cost) instead of following the
+/// payload every step.
 fn engine(s: &Scenario, anchor_interval: Option<u32>) -> Engine<Stock> {
     let (mut setup, metrics) = engine_setup(s).expect("engine setup");
     if let Some(k) = anchor_interval {

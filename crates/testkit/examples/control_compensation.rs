@@ -1,4 +1,4 @@
-//! Issue #5's end-to-end compensation figures with the full runner: runs
+//! The end-to-end compensation figures with the full runner: runs
 //! the cases of docs/control.md ("End-to-end figures": compensation
 //! efficiency, wave synchronisation, blending, prediction), prints the
 //! numbers and writes the SVG plots into docs/control/.

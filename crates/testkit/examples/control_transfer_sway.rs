@@ -1,4 +1,4 @@
-//! Issue 5 end-to-end figures with the full runner: deck landing in sea
+//! End-to-end figures with the full runner: deck landing in sea
 //! state 4, pendulum damping (active and passive running wheel) and the
 //! winch / compensating-cylinder split in sea state 5. Prints the numbers
 //! docs/control.md quotes and writes its SVG plots into docs/control/.

@@ -1,6 +1,6 @@
-//! Analysis shared by `tests/control_transfer_sway.rs` and
-//! `examples/control_transfer_sway.rs` (included by `#[path]`): the issue 5
-//! figures deck landing, pendulum damping and several actuators, measured
+//! Analysis shared by `tests/it/control_transfer_sway.rs` and
+//! `examples/control_transfer_sway.rs`: docs/control.md's figures deck
+//! landing, pendulum damping and several actuators, measured
 //! from full runs of the bundled scenarios.
 
 use liftsim_scenario::{FileCheck, Scenario, load_scenario, resolve_scenario_path};

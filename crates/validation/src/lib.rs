@@ -4,7 +4,7 @@
 //! result, an independent implementation or a standard. Instead of a bare
 //! `assert!(err < tol)` it calls [`check!`], which names the check, says
 //! what it compares against, and asserts the measured error against the
-//! tolerance exactly as before. When the environment variable
+//! tolerance as the bare `assert!` would. When the environment variable
 //! [`LOG_ENV`] (`LIFTSIM_VALIDATION_LOG`) holds a file path, every
 //! evaluation also appends one JSON line to that file ([`record`]);
 //! `cargo xtask validate` runs the whole test suite that way and renders

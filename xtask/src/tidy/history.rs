@@ -6,9 +6,11 @@
 //!   number with or without `#`): the tracker is not part of the
 //!   repository;
 //! * names a commit: a word of 7 to 40 lowercase hex digits that mixes
-//!   digits and letters (so plain numbers and words pass);
-//! * cites `thesis-notes`, a file outside the repository (the thesis's
-//!   errata are `docs/theory.md`'s "Corrections to the thesis");
+//!   digits and letters (so plain numbers, words and the mantissas of
+//!   numbers like `6.169158e8` pass);
+//! * cites the project's notes on the thesis, a file outside the
+//!   repository (the thesis's errata are `docs/theory.md`'s "Corrections
+//!   to the thesis");
 //! * holds one of [`PHRASES`] (whole words, any case; a trailing plural
 //!   `s` matches too).
 //!
@@ -120,7 +122,7 @@ fn find_words(text: &str, phrase: &str) -> Option<usize> {
     None
 }
 
-/// `issue 5`, `issues #12` in a lowercased line.
+/// A reference to an issue by number in a lowercased line.
 fn issue_reference(lower: &str) -> Option<String> {
     let mut from = 0;
     while let Some(p) = lower[from..].find("issue") {
@@ -144,12 +146,18 @@ fn issue_reference(lower: &str) -> Option<String> {
     None
 }
 
-/// A word of 7-40 lowercase hex digits with both digits and letters.
+/// A word of 7-40 lowercase hex digits with both digits and letters that
+/// is not a number's exponent form (`169158e8`, `23456789e`).
 fn commit_hash(lower: &str) -> Option<String> {
+    let exponent_form = |w: &str| {
+        w.split_once('e')
+            .is_some_and(|(m, e)| m.chars().chain(e.chars()).all(|c| c.is_ascii_digit()))
+    };
     lower
         .split(|c: char| !is_word(c))
         .find(|w| {
             (7..=40).contains(&w.len())
+                && !exponent_form(w)
                 && w.chars().all(|c| c.is_ascii_hexdigit())
                 && w.chars().any(|c| c.is_ascii_digit())
                 && w.chars().any(|c| c.is_ascii_alphabetic())
@@ -184,6 +192,8 @@ mod tests {
             "1000000 steps",
             "a deadbeef word",
             "0x9e3779b97f4a7c15",
+            "= 6.169158e8 N",
+            "1.23456789E+01",
             "seed/000_d9451797579fffc9.txt",
             "dt 1e-3 s",
         ] {

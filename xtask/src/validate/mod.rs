@@ -103,10 +103,7 @@ pub fn validate(opts: &ValidateOptions) -> Result<ValidateOutcome> {
         .collect();
     let written = !checks.is_empty();
     if written {
-        let header = Header {
-            commit: git_commit(&opts.root),
-            suite_passed,
-        };
+        let header = Header { suite_passed };
         let text = render(&header, &checks, &not_evaluated);
         crate::sweep::store::write_atomic(&opts.out, text.as_bytes())?;
     }
@@ -132,24 +129,3 @@ fn run_suite(root: &Path, log: &Path) -> Result<bool> {
     Ok(status.success())
 }
 
-/// `git rev-parse HEAD` (12 digits) and whether tracked files differ from
-/// it; `"unknown"` without git.
-fn git_commit(root: &Path) -> String {
-    let out = |args: &[&str]| {
-        Command::new("git")
-            .args(args)
-            .current_dir(root)
-            .output()
-            .ok()
-            .filter(|o| o.status.success())
-            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
-    };
-    match out(&["rev-parse", "--short=12", "HEAD"]) {
-        Some(c) => match out(&["status", "--porcelain", "--untracked-files=no"]) {
-            Some(s) if s.is_empty() => c,
-            Some(_) => format!("{c} with uncommitted changes"),
-            None => c,
-        },
-        None => "unknown".to_owned(),
-    }
-}

@@ -1,4 +1,4 @@
-//! Issue #5's end-to-end compensation figures with the full runner
+//! The end-to-end compensation figures with the full runner
 //! (waves, vessel RAOs, crane tip, elastic wire, winch loop, payload
 //! pendulum, hydrodynamics): docs/control.md, "End-to-end figures".
 //!

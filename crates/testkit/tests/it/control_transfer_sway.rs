@@ -1,4 +1,4 @@
-//! Issue 5 end-to-end figures with the full runner (docs/control.md, "Deck
+//! End-to-end figures with the full runner (docs/control.md, "Deck
 //! landing", "Pendulum damping", "Several actuators"): each test runs
 //! bundled scenarios and checks a figure against a bound derived from the
 //! physics, not against numbers copied from a run.
@@ -251,8 +251,8 @@ fn half_time_s(peaks: &[(f64, f64)]) -> Option<f64> {
     Some(ta + f * (tb - ta) - t0)
 }
 
-/// Issue 5's figure made non-trivial: held 15 m under still water, the
-/// undamped swing decays by itself (the sphere's quadratic drag), so
+/// The pendulum-damping figure made non-trivial: held 15 m under still
+/// water, the undamped swing decays by itself (the sphere's quadratic drag), so
 /// halving its decay time is a real requirement. The undamped envelope
 /// follows the quadratic-drag law `d(1/A)/dt = (4 / (3 pi)) kappa omega`
 /// (averaged energy loss of `theta'' + omega^2 theta + kappa |theta'|

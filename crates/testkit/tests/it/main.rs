@@ -1,6 +1,7 @@
 //! The integration tests of `testkit`, one test binary with a module
 //! per topic (one link instead of one per file).
 
+mod composition;
 mod control_compensation;
 mod control_transfer_sway;
 mod engine;

@@ -1,4 +1,4 @@
-//! The time-step accuracy study (issue 6, "the accuracy-validated dt").
+//! The time-step accuracy study: which time step is accuracy-validated.
 //!
 //! A time step is **validated** for a scenario when, on the bundled
 //! lowering run for 300 s (hold, splash zone, lowering to 20 m, hold) with

@@ -2,7 +2,6 @@
 //! per topic (one link instead of one per file).
 
 mod common;
-mod composition;
 mod energy;
 mod slack_drive;
 mod wire_and_modes;

@@ -1,28 +1,21 @@
-//! Composition with crane-kinematics: vessel roll moves the starboard tip
-//! sideways and the payload swings; compare with the linear forced
-//! pendulum.
+//! Crates `crane-kinematics` and `wire-winch` composed (neither depends on
+//! the other): vessel roll moves the thesis's starboard tip sideways and
+//! the payload swings; compared with the linear forced pendulum.
 
-use crate::common;
-
-use common::*;
 use crane_kinematics::{TipBodyMotion, tip_motion_ned};
 use liftsim_core::Vec3;
+use liftsim_core::consts::STANDARD_GRAVITY_M_S2 as G;
 use liftsim_core::ode::rk4_step;
 use liftsim_core::vessel::VesselState;
+use liftsim_testkit::models::ThesisLift;
 use liftsim_validation::check;
-use wire_winch::{
-    LiftDynamics, LiftInput, LiftState, LiftSystem, PayloadSpec, WinchSpec, WireSpec,
-};
+use wire_winch::{LiftDynamics, LiftInput, LiftState};
 
 #[test]
 fn roll_drives_cross_swing_as_linear_forced_pendulum() {
-    let sys = LiftSystem::new(
-        WireSpec::thesis(),
-        WinchSpec::thesis(),
-        PayloadSpec::thesis(),
-    )
-    .unwrap();
-    let tip_body = TipBodyMotion::fixed(Vec3::new(-5.0, 20.0, -25.0));
+    let lift = ThesisLift::default();
+    let sys = &lift.system;
+    let tip_body = TipBodyMotion::fixed(ThesisLift::tip_ned_m());
     let (phi_a, w) = (0.01, 0.6); // roll amplitude rad, frequency rad/s
     let vessel = move |t: f64| VesselState {
         euler_rad: [phi_a * (w * t).sin(), 0.0, 0.0],
@@ -35,14 +28,12 @@ fn roll_drives_cross_swing_as_linear_forced_pendulum() {
         LiftInput {
             tip_position_m: tip.position_m,
             tip_velocity_m_s: tip.velocity_m_s,
-            ..braked_input()
+            ..ThesisLift::braked_input()
         }
     };
     // Linear theory: tip sideways motion X sin(wt) with X = 25 phi_a (the
     // tip is 25 m above the roll axis); payload Y = X w0^2 / (w0^2 - w^2).
-    let xe = sys
-        .equilibrium_state(Vec3::new(-5.0, 20.0, -25.0), L_M, Vec3::zeros())
-        .unwrap();
+    let xe = lift.hanging_state();
     let hang = xe[2] + 25.0;
     let w0_sq = G / hang;
     let x_amp = 25.0 * phi_a;
@@ -52,7 +43,7 @@ fn roll_drives_cross_swing_as_linear_forced_pendulum() {
     x[4] = y_amp * w;
     x[5] = 20.0 * phi_a * w; // tip vertical velocity at t = 0
     let dynamics = LiftDynamics {
-        system: &sys,
+        system: sys,
         inputs: input,
     };
     let dt = 0.01;
