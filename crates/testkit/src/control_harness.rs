@@ -18,16 +18,11 @@ use control::{
     StepReport, StockController,
 };
 use liftsim_scenario::build::{controller_params, engine_setup, tip_body};
-use liftsim_scenario::{FileCheck, Scenario, load_scenario, resolve_scenario_path};
+use liftsim_scenario::Scenario;
 use sim_runner::Sample;
 use sim_runner::engine::{Engine, RunOutput};
 
-/// A bundled scenario by name with `--set` style overrides.
-pub fn scenario(name: &str, sets: &[&str]) -> Scenario {
-    let path = resolve_scenario_path(name).expect("bundled scenario");
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    load_scenario(&path, &sets, FileCheck::Check).expect("valid scenario")
-}
+pub use crate::scenarios::bundled as scenario;
 
 /// Bundled scenario `name` with `control.mode` set to `mode` and the
 /// `extra` overrides.

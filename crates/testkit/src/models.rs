@@ -6,8 +6,8 @@
 //! * [`ThesisLift`]: the thesis's lift system (wire, winch and 21 t
 //!   payload of thesis 5.3) hanging from the thesis's tip with the drum
 //!   braked; references: the static tension `m g`, the wire stiffness
-//!   `E A / l`, the axial wire mode `sqrt(k / m)`, the pendulum
-//!   `sqrt(g / l_hang)`.
+//!   `E A / l`, the hanging length `l + m g / k`, the axial wire mode
+//!   `sqrt(k / m)`, the pendulum `sqrt(g / l_hang)`.
 //! * [`RegularSea`]: one deep-water Airy wave; reference: its elevation
 //!   `a cos(w t - k x)` with `k = w^2 / g`.
 //! * [`construction_vessel`]: the bundled construction vessel's RAOs and
@@ -18,7 +18,7 @@ use std::path::PathBuf;
 
 use liftsim_core::consts::STANDARD_GRAVITY_M_S2;
 use liftsim_core::thesis;
-use liftsim_core::{Ned, Vec3};
+use liftsim_core::{Body, Ned, Vec3};
 use vessel_rao::RaoTable;
 use waves::WaveRealisation;
 use wire_winch::{LiftInput, LiftState, LiftSystem, WinchCommand};
@@ -45,8 +45,14 @@ impl ThesisLift {
     /// Payout with the drum braked, m (the thesis's 75 m).
     pub const PAYOUT_M: f64 = 75.0;
 
-    /// The tip in NED, m: the thesis's BODY tip (-5, 20, -25) with the
-    /// vessel at rest at the origin.
+    /// The thesis's tip in BODY, m: (-5, 20, -25).
+    pub fn tip_body_m() -> Vec3<Body> {
+        let [x, y, z] = thesis::TIP_BODY_M;
+        Vec3::new(x, y, z)
+    }
+
+    /// The tip in NED, m: the BODY tip with the vessel at rest at the
+    /// origin.
     pub fn tip_ned_m() -> Vec3<Ned> {
         let [x, y, z] = thesis::TIP_BODY_M;
         Vec3::new(x, y, z)
@@ -82,6 +88,12 @@ impl ThesisLift {
     /// thesis's E = 1.4e11 Pa, d = 0.075 m, l = 75 m, N/m (8.25e6).
     pub fn wire_stiffness_n_m() -> f64 {
         1.4e11 * PI * 0.075 * 0.075 / 4.0 / Self::PAYOUT_M
+    }
+
+    /// Reference: the tip-to-payload distance hanging at rest, the payout
+    /// stretched by the static tension, `l + m g / k`, m.
+    pub fn hanging_length_m() -> f64 {
+        Self::PAYOUT_M + Self::static_tension_n() / Self::wire_stiffness_n_m()
     }
 
     /// Reference: the axial mode of the payload on the wire with the drum
@@ -148,7 +160,8 @@ mod tests {
         assert!((ThesisLift::wire_stiffness_n_m() - 8.25e6).abs() / 8.25e6 < 1e-3);
         let x = lift.hanging_state();
         let hang = x[2] - ThesisLift::tip_ned_m().v.z;
-        assert!(hang > 17.0 && hang < 21.0, "hanging length {hang}");
+        let want = ThesisLift::hanging_length_m();
+        assert!((hang - want).abs() < 1e-9 * want, "hanging length {hang} vs {want}");
     }
 
     #[test]

@@ -3,16 +3,21 @@
 //! scenario's error (a test fixture that does not load is a broken test).
 
 use liftsim_scenario::{
-    FileCheck, RunResult, Scenario, load_scenario, resolve_scenario_path, run_scenario,
+    FileCheck, RunResult, Scenario, ScenarioError, load_scenario, resolve_scenario_path,
+    run_scenario,
 };
 
 /// Bundled scenario `name` (as `liftsim run NAME`) with the overrides
 /// `sets` (as `--set`, e.g. `"control.mode=\"heave\""`).
 pub fn bundled(name: &str, sets: &[&str]) -> Scenario {
-    let path = resolve_scenario_path(name).unwrap_or_else(|e| panic!("{name}: {e}"));
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    load_scenario(&path, &sets, FileCheck::Check)
-        .unwrap_or_else(|e| panic!("{name} with {sets:?}: {e}"))
+    try_bundled(name, &sets).unwrap_or_else(|e| panic!("{name} with {sets:?}: {e}"))
+}
+
+/// [`bundled`] returning the error, for callers that report it (the
+/// examples).
+pub fn try_bundled(name: &str, sets: &[String]) -> Result<Scenario, ScenarioError> {
+    load_scenario(&resolve_scenario_path(name)?, sets, FileCheck::Check)
 }
 
 /// Runs a scenario to its end (no progress callback).

@@ -3,15 +3,10 @@
 //! landing, pendulum damping and several actuators, measured
 //! from full runs of the bundled scenarios.
 
-use liftsim_scenario::{FileCheck, Scenario, load_scenario, resolve_scenario_path};
-use liftsim_scenario::{RunResult, run_scenario};
+use liftsim_scenario::{RunResult, Scenario, run_scenario};
 use sim_runner::Sample;
 
-/// A bundled scenario with `--set` overrides.
-pub fn scenario(name: &str, sets: &[String]) -> Result<Scenario, liftsim_scenario::ScenarioError> {
-    let path = resolve_scenario_path(name)?;
-    load_scenario(&path, sets, FileCheck::Check)
-}
+pub use crate::scenarios::try_bundled as scenario;
 
 /// Runs a scenario.
 pub fn run(s: &Scenario) -> Result<RunResult, liftsim_scenario::ScenarioError> {

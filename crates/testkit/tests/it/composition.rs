@@ -15,7 +15,7 @@ use wire_winch::{LiftDynamics, LiftInput, LiftState};
 fn roll_drives_cross_swing_as_linear_forced_pendulum() {
     let lift = ThesisLift::default();
     let sys = &lift.system;
-    let tip_body = TipBodyMotion::fixed(ThesisLift::tip_ned_m());
+    let tip_body = TipBodyMotion::fixed(ThesisLift::tip_body_m());
     let (phi_a, w) = (0.01, 0.6); // roll amplitude rad, frequency rad/s
     let vessel = move |t: f64| VesselState {
         euler_rad: [phi_a * (w * t).sin(), 0.0, 0.0],

@@ -1,19 +1,9 @@
 //! Engine tests: determinism, convergence order of the integrator, statics,
 //! ideal heave compensation on a regular wave, and the set-up errors.
 
-use liftsim_scenario::{FileCheck, Scenario, load_scenario, resolve_scenario_path};
 use liftsim_scenario::{RunResult, run_scenario};
+use liftsim_testkit::scenarios::{bundled as scenario, run};
 use liftsim_validation::check;
-
-fn scenario(name: &str, sets: &[&str]) -> Scenario {
-    let path = resolve_scenario_path(name).expect("bundled scenario");
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    load_scenario(&path, &sets, FileCheck::Check).expect("valid scenario")
-}
-
-fn run(s: &Scenario) -> RunResult {
-    run_scenario(s, &mut |_| {}).expect("run")
-}
 
 #[test]
 fn same_scenario_gives_bitwise_identical_samples() {

@@ -9,16 +9,8 @@
 use sim_runner::operation::Transitions;
 use std::path::Path;
 
-use liftsim_scenario::run_scenario;
-use liftsim_scenario::{
-    FileCheck, ReferencePath, Scenario, load_scenario, parse_scenario, resolve_scenario_path,
-};
-
-fn scenario(name: &str, sets: &[&str]) -> Scenario {
-    let path = resolve_scenario_path(name).expect("bundled scenario");
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    load_scenario(&path, &sets, FileCheck::Check).expect("valid scenario")
-}
+use liftsim_scenario::{ReferencePath, Scenario, parse_scenario, resolve_scenario_path};
+use liftsim_testkit::scenarios::{bundled as scenario, run};
 
 fn path_of(s: &Scenario) -> ReferencePath {
     ReferencePath::new(&s.plan().unwrap(), s.payload.height_m())
@@ -264,10 +256,10 @@ fn stiff_winch_stops_the_lowering_without_slack_with_a_ramp() {
         "sea.seed=1",
         "simulation.duration_s=95.0",
     ];
-    let ramp = run_scenario(&scenario("thesis-ss3", &stiff), &mut |_| {}).expect("run");
+    let ramp = run(&scenario("thesis-ss3", &stiff));
     let mut sets = stiff.to_vec();
     sets.push("operation.transitions=\"step\"");
-    let step = run_scenario(&scenario("thesis-ss3", &sets), &mut |_| {}).expect("run");
+    let step = run(&scenario("thesis-ss3", &sets));
 
     // Submerged weight of the 21 t, 2.5 m sphere: (m - rho V) g.
     let v = std::f64::consts::PI / 6.0 * 2.5f64.powi(3);

@@ -23,8 +23,8 @@
 //! Run `cargo test -p liftsim-testkit --release --test time_step --
 //! --nocapture` to see it.
 
-use liftsim_scenario::run_scenario;
-use liftsim_scenario::{FileCheck, Scenario, load_scenario, resolve_scenario_path};
+use liftsim_scenario::Scenario;
+use liftsim_testkit::scenarios::{bundled, run};
 use sim_runner::metrics::Metrics;
 
 /// The time step validated for the reference lowering, s.
@@ -39,7 +39,6 @@ const EFFICIENCY_TOL: f64 = 0.005;
 const DURATION_S: f64 = 300.0;
 
 fn scenario(name: &str, mode: &str, dt_s: Option<f64>) -> Scenario {
-    let path = resolve_scenario_path(name).expect("bundled scenario");
     let mut sets = vec![
         format!("simulation.duration_s={DURATION_S}"),
         format!("control.mode=\"{mode}\""),
@@ -47,11 +46,12 @@ fn scenario(name: &str, mode: &str, dt_s: Option<f64>) -> Scenario {
     if let Some(dt) = dt_s {
         sets.push(format!("simulation.dt_s={dt}"));
     }
-    load_scenario(&path, &sets, FileCheck::Check).expect("valid scenario")
+    let sets: Vec<&str> = sets.iter().map(String::as_str).collect();
+    bundled(name, &sets)
 }
 
 fn metrics(s: &Scenario) -> Metrics {
-    run_scenario(s, &mut |_| {}).expect("run").summary.metrics
+    run(s).summary.metrics
 }
 
 /// The metrics compared, by name. Each is compared relative to itself in
