@@ -11,12 +11,8 @@ jobs:
       - uses: dtolnay/rust-toolchain@stable
         with:
           components: rustfmt, clippy
-      - name: fmt
-        run: cargo fmt --all -- --check
-      - name: clippy
-        run: cargo clippy --workspace --all-targets --locked --release -- -D warnings
-      - name: tests
-        run: cargo test --workspace --release --locked
+      - name: fmt, clippy, tests (.ci/run, as run locally; prints the wall times)
+        run: bash .ci/run
       - name: docs
         run: cargo doc --workspace --no-deps --locked
         env:

@@ -17,8 +17,8 @@ use control::{
     ActuatorCommand, ControlReport, Controller, ControllerParams, Measurements, OperatorReference,
     StepReport, StockController,
 };
-use liftsim_scenario::build::{controller_params, engine_setup, tip_body};
 use liftsim_scenario::Scenario;
+use liftsim_scenario::build::{controller_params, engine_setup, tip_body};
 use sim_runner::Sample;
 use sim_runner::engine::{Engine, RunOutput};
 

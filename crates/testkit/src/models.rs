@@ -161,7 +161,10 @@ mod tests {
         let x = lift.hanging_state();
         let hang = x[2] - ThesisLift::tip_ned_m().v.z;
         let want = ThesisLift::hanging_length_m();
-        assert!((hang - want).abs() < 1e-9 * want, "hanging length {hang} vs {want}");
+        assert!(
+            (hang - want).abs() < 1e-9 * want,
+            "hanging length {hang} vs {want}"
+        );
     }
 
     #[test]

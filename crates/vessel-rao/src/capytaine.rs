@@ -45,7 +45,9 @@ use faer::linalg::solvers::Solve;
 use ndarray::ArrayD;
 use netcdf_reader::NcFile;
 
-use crate::import::{ImportedTable, apply_long_wave_check, mirror_setting, water_depth};
+use crate::import::{
+    ImportedTable, LongWaveInputs, apply_long_wave_check, mirror_setting, water_depth,
+};
 use crate::long_wave::wavenumber_rad_m;
 use crate::options::{DEFAULTS, Format, ImportOptions, Origin, Provenance, Setting, names};
 use crate::table::{C64, Rao6, RaoTable};
@@ -549,14 +551,16 @@ pub fn import_netcdf_bytes(
     let free = Setting::pick(options.free_floating, moored, DEFAULTS.free_floating);
     let long_wave_check = apply_long_wave_check(
         &table,
-        src,
-        &free,
-        options.long_wave_check,
-        depth.value,
-        gravity.value,
-        None,
-        None,
-        &solved.value,
+        &LongWaveInputs {
+            source_name: src,
+            free: &free,
+            user_check: options.long_wave_check,
+            depth_m: depth.value,
+            gravity_m_s2: gravity.value,
+            reread: None,
+            ulen: None,
+            solved: &solved.value,
+        },
     )?;
     for (field, given) in [
         (names::ULEN.field, options.ulen_m.is_some()),

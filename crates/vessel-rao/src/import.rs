@@ -84,14 +84,16 @@ pub fn import_json_text(
     let free = Setting::pick(options.free_floating, None, DEFAULTS.free_floating);
     let long_wave_check = apply_long_wave_check(
         &table,
-        source_name,
-        &free,
-        options.long_wave_check,
-        depth.value,
-        gravity.value,
-        None,
-        None,
-        &Dof::ALL,
+        &LongWaveInputs {
+            source_name,
+            free: &free,
+            user_check: options.long_wave_check,
+            depth_m: depth.value,
+            gravity_m_s2: gravity.value,
+            reread: None,
+            ulen: None,
+            solved: &Dof::ALL,
+        },
     )?;
     let provenance = Provenance {
         file: source_name.to_string(),
@@ -158,22 +160,43 @@ pub(crate) fn mirror_setting(user: Option<bool>, headings_deg: &[f64]) -> Settin
     }
 }
 
+/// What the long-wave check needs besides the table: the importer's
+/// settings for it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LongWaveInputs<'a> {
+    /// The file, for messages.
+    pub source_name: &'a str,
+    /// Whether the body floats freely (only then is there a limit).
+    pub free: &'a Setting<bool>,
+    /// The user's `long_wave_check` option, if given.
+    pub user_check: Option<bool>,
+    /// Water depth, m (infinite allowed).
+    pub depth_m: f64,
+    /// Gravity, m/s^2.
+    pub gravity_m_s2: f64,
+    /// The other reading of a WAMIT period or frequency column
+    /// (`w -> 2 pi / w`) to test as an explanation.
+    pub reread: Option<PeriodColumn>,
+    /// The ULEN used, to suggest another.
+    pub ulen: Option<&'a Setting<f64>>,
+    /// The degrees of freedom the file solves.
+    pub solved: &'a [Dof],
+}
+
 /// Runs the long-wave check if it applies; a failure is an error that says
-/// why and what to do. `reread` is the other reading of a WAMIT period or
-/// frequency column (`w -> 2 pi / w`) to test as an explanation; `ulen` is
-/// the ULEN used, to suggest another.
-#[allow(clippy::too_many_arguments)]
+/// why and what to do ([`LongWaveInputs`]).
 pub(crate) fn apply_long_wave_check(
     table: &RaoTable,
-    source_name: &str,
-    free: &Setting<bool>,
-    user_check: Option<bool>,
-    depth_m: f64,
-    gravity_m_s2: f64,
-    reread: Option<PeriodColumn>,
-    ulen: Option<&Setting<f64>>,
-    solved: &[Dof],
+    inputs: &LongWaveInputs<'_>,
 ) -> Result<LongWaveOutcome, Error> {
+    let LongWaveInputs {
+        free,
+        user_check,
+        depth_m,
+        gravity_m_s2,
+        solved,
+        ..
+    } = *inputs;
     if user_check == Some(false) {
         return Ok(LongWaveOutcome::Skipped(format!(
             "turned off ({} = false)",
@@ -194,29 +217,23 @@ pub(crate) fn apply_long_wave_check(
     if summary.passes() {
         return Ok(LongWaveOutcome::Passed(summary));
     }
-    Err(long_wave_refusal(
-        table,
+    Err(long_wave_refusal(table, &summary, inputs))
+}
+
+fn long_wave_refusal(
+    table: &RaoTable,
+    summary: &LongWaveSummary,
+    inputs: &LongWaveInputs<'_>,
+) -> Error {
+    let LongWaveInputs {
         source_name,
-        &summary,
         depth_m,
         gravity_m_s2,
         reread,
         ulen,
         solved,
-    ))
-}
-
-#[allow(clippy::too_many_arguments)]
-fn long_wave_refusal(
-    table: &RaoTable,
-    source_name: &str,
-    summary: &LongWaveSummary,
-    depth_m: f64,
-    gravity_m_s2: f64,
-    reread: Option<PeriodColumn>,
-    ulen: Option<&Setting<f64>>,
-    solved: &[Dof],
-) -> Error {
+        ..
+    } = *inputs;
     let what = format!(
         "refused: the table does not tend to the long-wave limit of a free-floating body: {}",
         summary.failures().join("; ")

@@ -51,7 +51,9 @@ use std::path::Path;
 
 use liftsim_core::check;
 
-use crate::import::{ImportedTable, apply_long_wave_check, mirror_setting, water_depth};
+use crate::import::{
+    ImportedTable, LongWaveInputs, apply_long_wave_check, mirror_setting, water_depth,
+};
 use crate::long_wave::wavenumber_rad_m;
 use crate::options::{
     DEFAULTS, Format, ImportOptions, Origin, PeriodColumn, Provenance, Setting, names,
@@ -390,9 +392,11 @@ pub fn import_wamit4_text(
         options,
         cfg.as_ref(),
         out.as_ref(),
-        ulen.value,
-        gravity.value,
-        depth.value,
+        ColumnScale {
+            ulen_m: ulen.value,
+            g: gravity.value,
+            depth_m: depth.value,
+        },
     )?;
     let to_omega = |c: f64, line: usize| -> Result<Option<f64>, Error> {
         column_to_omega(column.value, c, ulen.value, gravity.value, depth.value).ok_or_else(|| {
@@ -612,14 +616,16 @@ pub fn import_wamit4_text(
         .then_some(column.value);
     let long_wave_check = apply_long_wave_check(
         &table,
-        src,
-        &free,
-        options.long_wave_check,
-        depth.value,
-        gravity.value,
-        reread,
-        Some(&ulen),
-        &solved.value,
+        &LongWaveInputs {
+            source_name: src,
+            free: &free,
+            user_check: options.long_wave_check,
+            depth_m: depth.value,
+            gravity_m_s2: gravity.value,
+            reread,
+            ulen: Some(&ulen),
+            solved: &solved.value,
+        },
     )?;
     let provenance = Provenance {
         file: src.to_string(),
@@ -733,17 +739,24 @@ fn column_of_period(column: PeriodColumn, t_s: f64, ulen_m: f64, g: f64, depth_m
     }
 }
 
-#[allow(clippy::too_many_arguments)]
+/// What converts a WAMIT first column to a frequency: the length scale
+/// ULEN (m), gravity (m/s^2) and the water depth (m, infinite allowed).
+#[derive(Clone, Copy, Debug)]
+struct ColumnScale {
+    ulen_m: f64,
+    g: f64,
+    depth_m: f64,
+}
+
 fn period_column(
     raw: &[(usize, f64, f64, usize, C64)],
     src: &str,
     options: &ImportOptions,
     cfg: Option<&(&str, WamitCfg)>,
     out: Option<&(&str, WamitOut)>,
-    ulen_m: f64,
-    g: f64,
-    depth_m: f64,
+    scale: ColumnScale,
 ) -> Result<Setting<PeriodColumn>, Error> {
+    let ColumnScale { ulen_m, g, depth_m } = scale;
     if let Some(p) = options.period_column {
         return Ok(Setting::new(p, Origin::User));
     }

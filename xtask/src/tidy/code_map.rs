@@ -113,7 +113,10 @@ pub fn check(
                 failures.push(Failure::new(
                     path,
                     i + 1,
-                    format!("names `{span}`, which does not exist (looked for {})", tried.join(", ")),
+                    format!(
+                        "names `{span}`, which does not exist (looked for {})",
+                        tried.join(", ")
+                    ),
                 ));
             }
         }
@@ -136,10 +139,12 @@ mod tests {
 
     fn run(doc: &str, dirs: &[&str]) -> Vec<(usize, String)> {
         let dirs: Vec<String> = dirs.iter().map(|d| d.to_string()).collect();
-        check(Path::new("docs/ARCHITECTURE.md"), doc, &dirs, &|p| FILES.contains(&p))
-            .into_iter()
-            .map(|f| (f.line, f.what))
-            .collect()
+        check(Path::new("docs/ARCHITECTURE.md"), doc, &dirs, &|p| {
+            FILES.contains(&p)
+        })
+        .into_iter()
+        .map(|f| (f.line, f.what))
+        .collect()
     }
 
     const GOOD: &str = "# A\n\n## Code map\n\n### `crates/waves`\n\n`field.rs`, `probe/`,\n\
@@ -161,7 +166,9 @@ mod tests {
 
     #[test]
     fn a_path_that_does_not_exist_fails() {
-        let doc = format!("{GOOD}\n### `crates/waves`\n\n`gone.rs` and `src/\nfield.rs`\n\n## X\n\n`field.rs`\n");
+        let doc = format!(
+            "{GOOD}\n### `crates/waves`\n\n`gone.rs` and `src/\nfield.rs`\n\n## X\n\n`field.rs`\n"
+        );
         let f = run(&doc, &["waves"]);
         let lines: Vec<usize> = f.iter().map(|f| f.0).collect();
         assert_eq!(lines, [16, 21], "{f:?}");

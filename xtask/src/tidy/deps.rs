@@ -76,7 +76,10 @@ struct Dep {
 
 /// The package name and the dependencies of a manifest.
 fn parse(m: &Manifest) -> Result<(String, Vec<Dep>), String> {
-    let doc: toml::Table = m.text.parse().map_err(|e: toml::de::Error| e.message().to_owned())?;
+    let doc: toml::Table = m
+        .text
+        .parse()
+        .map_err(|e: toml::de::Error| e.message().to_owned())?;
     let name = doc
         .get("package")
         .and_then(|p| p.get("name"))
@@ -159,7 +162,11 @@ fn forbidden(package: &str, dep: &str, kind: Kind) -> Option<String> {
         let names: Vec<String> = allowed.iter().map(|a| format!("`{a}`")).collect();
         format!(
             "`{package}` may depend on {} among liftsim's crates{}",
-            if names.is_empty() { "none".to_owned() } else { names.join(", ") },
+            if names.is_empty() {
+                "none".to_owned()
+            } else {
+                names.join(", ")
+            },
             if dev { " (as dev-dependencies)" } else { "" }
         )
     })
@@ -172,7 +179,11 @@ pub fn check_manifests(manifests: &[Manifest]) -> Vec<Failure> {
     for m in manifests {
         match parse(m) {
             Ok(p) => parsed.push((m, p)),
-            Err(e) => failures.push(Failure::new(&m.path, 1, format!("unreadable manifest: {e}"))),
+            Err(e) => failures.push(Failure::new(
+                &m.path,
+                1,
+                format!("unreadable manifest: {e}"),
+            )),
         }
     }
     let ours: BTreeSet<&str> = parsed.iter().map(|(_, (n, _))| n.as_str()).collect();
@@ -219,7 +230,9 @@ pub fn normal_graph(root: &Path) -> Result<Graph, String> {
             .filter(|d| d.dep_kinds.iter().any(|k| k.kind == DependencyKind::Normal))
             .map(|d| name(&d.pkg))
             .collect();
-        g.entry(name(&node.id)).or_default().extend::<BTreeSet<String>>(deps);
+        g.entry(name(&node.id))
+            .or_default()
+            .extend::<BTreeSet<String>>(deps);
     }
     Ok(g)
 }
@@ -276,11 +289,23 @@ mod tests {
 
     fn workspace(extra: Vec<Manifest>) -> Vec<Manifest> {
         let mut w = vec![
-            manifest("core", CORE, "[dev-dependencies]\nliftsim-validation.workspace = true\n"),
+            manifest(
+                "core",
+                CORE,
+                "[dev-dependencies]\nliftsim-validation.workspace = true\n",
+            ),
             manifest("validation", VALIDATION, "[dependencies]\n"),
             manifest("cli", CLI, "[dependencies]\nsim-runner.workspace = true\n"),
-            manifest("testkit", TESTKIT, "[dependencies]\nwaves = { path = \"../waves\" }\n"),
-            manifest("sim-runner", ENGINE, "[dependencies]\nliftsim-core.workspace = true\nwaves.workspace = true\n"),
+            manifest(
+                "testkit",
+                TESTKIT,
+                "[dependencies]\nwaves = { path = \"../waves\" }\n",
+            ),
+            manifest(
+                "sim-runner",
+                ENGINE,
+                "[dependencies]\nliftsim-core.workspace = true\nwaves.workspace = true\n",
+            ),
         ];
         w.extend(extra);
         w
@@ -304,7 +329,11 @@ mod tests {
     #[test]
     fn a_physics_crate_on_another_physics_crate_fails() {
         let w = workspace(vec![
-            manifest("waves", "waves", "[dependencies]\nliftsim-core.workspace = true\n"),
+            manifest(
+                "waves",
+                "waves",
+                "[dependencies]\nliftsim-core.workspace = true\n",
+            ),
             manifest(
                 "wire-winch",
                 "wire-winch",
@@ -314,13 +343,17 @@ mod tests {
         ]);
         let f = failures(&w);
         assert_eq!(f.len(), 1, "{f:?}");
-        assert!(f[0].starts_with("crates/wire-winch/Cargo.toml:9: [dev-dependencies] `waves`"), "{f:?}");
+        assert!(
+            f[0].starts_with("crates/wire-winch/Cargo.toml:9: [dev-dependencies] `waves`"),
+            "{f:?}"
+        );
     }
 
     #[test]
     fn the_engine_on_a_front_end_fails() {
         let mut w = workspace(vec![manifest("scenario", "liftsim-scenario", "")]);
-        w[4].text.push_str("liftsim-scenario = { path = \"../scenario\" }\n");
+        w[4].text
+            .push_str("liftsim-scenario = { path = \"../scenario\" }\n");
         let f = failures(&w);
         assert_eq!(f.len(), 1, "{f:?}");
         assert!(f[0].contains("sim-runner/Cargo.toml:7:"), "{f:?}");
@@ -354,7 +387,8 @@ mod tests {
     #[test]
     fn the_bottom_crates_depend_on_nothing() {
         let mut w = workspace(vec![]);
-        w[0].text.push_str("[dependencies]\nsim-runner.workspace = true\n");
+        w[0].text
+            .push_str("[dependencies]\nsim-runner.workspace = true\n");
         w[1].text.push_str("serde = \"1\"\n");
         let f = failures(&w);
         assert_eq!(f.len(), 2, "{f:?}");
@@ -362,7 +396,11 @@ mod tests {
 
     #[test]
     fn a_banned_crate_in_the_engine_tree_fails() {
-        let m = manifest("sim-runner", ENGINE, "[dependencies]\nliftsim-core.workspace = true\nwaves.workspace = true\n");
+        let m = manifest(
+            "sim-runner",
+            ENGINE,
+            "[dependencies]\nliftsim-core.workspace = true\nwaves.workspace = true\n",
+        );
         let edge = |g: &mut Graph, a: &str, b: &str| {
             g.entry(a.to_owned()).or_default().insert(b.to_owned());
         };
@@ -373,9 +411,15 @@ mod tests {
         assert_eq!(check_engine_tree(&g, &m).len(), 0);
         edge(&mut g, "waves", "rand");
         edge(&mut g, "rand", "toml");
-        let f: Vec<String> = check_engine_tree(&g, &m).iter().map(ToString::to_string).collect();
+        let f: Vec<String> = check_engine_tree(&g, &m)
+            .iter()
+            .map(ToString::to_string)
+            .collect();
         assert_eq!(f.len(), 1, "{f:?}");
         assert!(f[0].starts_with("crates/sim-runner/Cargo.toml:6:"), "{f:?}");
-        assert!(f[0].contains("sim-runner -> waves -> rand -> toml"), "{f:?}");
+        assert!(
+            f[0].contains("sim-runner -> waves -> rand -> toml"),
+            "{f:?}"
+        );
     }
 }

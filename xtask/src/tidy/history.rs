@@ -175,7 +175,12 @@ mod tests {
 
     #[test]
     fn issue_references_fail() {
-        for l in ["see issue 5", "Issue #12's figure", "(issues 5 and 6)", "ISSUE 7"] {
+        for l in [
+            "see issue 5",
+            "Issue #12's figure",
+            "(issues 5 and 6)",
+            "ISSUE 7",
+        ] {
             assert!(fails(l), "{l}");
         }
         for l in ["an issue with the drum", "reissue 5", "issue: slack"] {
@@ -214,7 +219,11 @@ mod tests {
             let upper = p.to_uppercase();
             assert!(fails(&format!("x {upper}s y")), "{upper}s");
         }
-        for l in ["a table lookup", "not as beforehand", "the scheme beforehand"] {
+        for l in [
+            "a table lookup",
+            "not as beforehand",
+            "the scheme beforehand",
+        ] {
             assert!(!fails(l), "{l}");
         }
     }
@@ -234,7 +243,10 @@ mod tests {
 
     #[test]
     fn text_files_are_checked_line_by_line() {
-        let f = check_text(Path::new("d.md"), "# T\n\nIssue 5 figure\nfine\nas before\n");
+        let f = check_text(
+            Path::new("d.md"),
+            "# T\n\nIssue 5 figure\nfine\nas before\n",
+        );
         let lines: Vec<usize> = f.iter().map(|f| f.line).collect();
         assert_eq!(lines, [3, 5]);
     }

@@ -25,7 +25,12 @@ mod tests {
     fn a_file_without_a_module_doc_fails() {
         let p = Path::new("crates/x/src/a.rs");
         assert!(check(p, "//! The a module.\nfn f() {}\n").is_none());
-        for bad in ["fn f() {}\n", "\n//! late\n", "/// item doc\nfn f() {}\n", ""] {
+        for bad in [
+            "fn f() {}\n",
+            "\n//! late\n",
+            "/// item doc\nfn f() {}\n",
+            "",
+        ] {
             let f = check(p, bad).expect(bad);
             assert_eq!(f.line, 1);
         }

@@ -63,10 +63,18 @@ mod tests {
 
     #[test]
     fn the_pages_are_known() {
-        for p in ["docs/results.md", "docs/results/campaigns.md", "docs/performance.md"] {
+        for p in [
+            "docs/results.md",
+            "docs/results/campaigns.md",
+            "docs/performance.md",
+        ] {
             assert!(is_results_page(Path::new(p)), "{p}");
         }
-        for p in ["docs/theory.md", "docs/results/thesis/stats.csv", "README.md"] {
+        for p in [
+            "docs/theory.md",
+            "docs/results/thesis/stats.csv",
+            "README.md",
+        ] {
             assert!(!is_results_page(Path::new(p)), "{p}");
         }
     }
@@ -77,7 +85,13 @@ mod tests {
         assert!(check(p, "# Results\n\nSS5: 12 kN.\n").is_some());
         assert!(check(p, "Run `cargo` for it.\n").is_some());
         assert!(check(p, "```text\ncargo\n```\n").is_some());
-        assert!(check(p, "Made by `cargo xtask sweep data/campaigns/thesis.toml`.\n").is_none());
+        assert!(
+            check(
+                p,
+                "Made by `cargo xtask sweep data/campaigns/thesis.toml`.\n"
+            )
+            .is_none()
+        );
         assert!(check(p, "```sh\n$ liftsim run thesis-ss5\n```\n").is_none());
     }
 }

@@ -67,14 +67,25 @@ pub fn comments(source: &str) -> Vec<CommentLine> {
                     _ => {}
                 },
                 State::RawStr(hashes) => {
-                    if c == '"' && chars[j + 1..].iter().take(hashes).filter(|&&h| h == '#').count() == hashes {
+                    if c == '"'
+                        && chars[j + 1..]
+                            .iter()
+                            .take(hashes)
+                            .filter(|&&h| h == '#')
+                            .count()
+                            == hashes
+                    {
                         state = State::Code;
                         j += hashes;
                     }
                 }
                 State::Block(depth) => match (c, next) {
                     ('*', Some('/')) => {
-                        state = if depth == 1 { State::Code } else { State::Block(depth - 1) };
+                        state = if depth == 1 {
+                            State::Code
+                        } else {
+                            State::Block(depth - 1)
+                        };
                         j += 2;
                         continue;
                     }
@@ -89,10 +100,7 @@ pub fn comments(source: &str) -> Vec<CommentLine> {
             j += 1;
         }
         if !text.trim().is_empty() {
-            out.push(CommentLine {
-                line: i + 1,
-                text,
-            });
+            out.push(CommentLine { line: i + 1, text });
         }
     }
     out
@@ -113,10 +121,7 @@ fn ident_before(chars: &[char], j: usize) -> bool {
 /// lifetime or label (`'a`).
 fn char_literal_len(s: &[char]) -> usize {
     match s.get(1) {
-        Some('\\') => s[2..]
-            .iter()
-            .position(|&c| c == '\'')
-            .map_or(1, |p| p + 3),
+        Some('\\') => s[2..].iter().position(|&c| c == '\'').map_or(1, |p| p + 3),
         Some(_) if s.get(2) == Some(&'\'') => 3,
         _ => 1,
     }

@@ -128,4 +128,3 @@ fn run_suite(root: &Path, log: &Path) -> Result<bool> {
         .map_err(|e| Error::io(PathBuf::from(&cargo), e))?;
     Ok(status.success())
 }
-

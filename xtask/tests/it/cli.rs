@@ -2,14 +2,12 @@
 //! the synthetic runner.
 
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
+
+use liftsim_testkit::cli::run_cli_in;
 
 fn xtask(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_xtask"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .unwrap()
+    run_cli_in(env!("CARGO_BIN_EXE_xtask"), dir, args)
 }
 
 fn setup(campaign: &str) -> tempfile::TempDir {
@@ -26,7 +24,10 @@ fn no_argument_prints_the_task_list() {
     assert!(o.status.success());
     let s = String::from_utf8_lossy(&o.stdout);
     assert!(
-        s.contains("sweep CAMPAIGN.toml") && s.contains("merge") && s.contains("validate"),
+        s.contains("sweep CAMPAIGN.toml")
+            && s.contains("merge")
+            && s.contains("validate")
+            && s.contains("tidy"),
         "{s}"
     );
     let o = xtask(&["frobnicate"], d.path());

@@ -6,6 +6,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use liftsim_testkit::cli::{col, csv_rows};
 use xtask::sweep::{CaseRunner, Shard, SimRunner, SweepOptions, merge, sweep};
 
 /// The bundled SS5 scenario of the thesis campaign.
@@ -80,22 +81,6 @@ fn reports(dir: &Path) -> BTreeMap<&'static str, Vec<u8>> {
     .into_iter()
     .map(|f| (f, std::fs::read(dir.join(f)).unwrap()))
     .collect()
-}
-
-fn csv_rows(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut r = csv::Reader::from_path(path).unwrap();
-    let head = r.headers().unwrap().iter().map(str::to_owned).collect();
-    let rows = r
-        .records()
-        .map(|x| x.unwrap().iter().map(str::to_owned).collect())
-        .collect();
-    (head, rows)
-}
-
-fn col(head: &[String], name: &str) -> usize {
-    head.iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column {name} in {head:?}"))
 }
 
 #[test]

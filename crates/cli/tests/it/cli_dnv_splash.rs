@@ -9,30 +9,13 @@
 //! code 2 and one line.
 
 use std::f64::consts::PI;
-use std::process::{Command, Output};
 
+use liftsim_testkit::cli::{assert_fails, run_cli, run_cli_ok};
+use liftsim_testkit::models::vessel_file;
 use serde_json::Value;
 
 const BIN: &str = env!("CARGO_BIN_EXE_liftsim");
 const SHORT: &str = "simulation.duration_s=60";
-
-fn liftsim(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env_remove("RUST_BACKTRACE")
-        .output()
-        .unwrap()
-}
-
-fn stdout_ok(o: &Output) -> String {
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "stderr: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
 
 fn num(v: &Value, path: &[&str]) -> f64 {
     let mut x = v;
@@ -49,7 +32,7 @@ fn rel(a: f64, b: f64) -> f64 {
 
 #[test]
 fn table_shows_every_term_and_both_sides() {
-    let text = stdout_ok(&liftsim(&["dnv-splash", "thesis-ss5", "--set", SHORT]));
+    let text = run_cli_ok(BIN, &["dnv-splash", "thesis-ss5", "--set", SHORT]);
     for needle in [
         "Hs 3.00 m",
         "Tz ",
@@ -76,7 +59,7 @@ fn table_shows_every_term_and_both_sides() {
         assert!(text.contains(needle), "missing {needle:?} in:\n{text}");
     }
     assert!(!text.contains("(not run)"), "{text}");
-    let skipped = stdout_ok(&liftsim(&["dnv-splash", "thesis-ss5", "--no-time-domain"]));
+    let skipped = run_cli_ok(BIN, &["dnv-splash", "thesis-ss5", "--no-time-domain"]);
     assert!(skipped.contains("(not run)"), "{skipped}");
 }
 
@@ -90,16 +73,17 @@ fn pm_density(hs: f64, wp: f64, w: f64) -> f64 {
 /// `(omega, |H_point_up|)` from `liftsim rao --point`.
 fn point_rao_curve(heading_deg: f64) -> Vec<(f64, f64)> {
     let h = format!("{heading_deg}");
-    let text = stdout_ok(&liftsim(&[
-        "rao",
-        concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../data/vessels/construction_vessel.json"
-        ),
-        "--heading",
-        &h,
-        "--point=-5,20,-25",
-    ]));
+    let vessel = vessel_file("construction_vessel.json");
+    let text = run_cli_ok(
+        BIN,
+        &[
+            "rao",
+            vessel.to_str().unwrap(),
+            "--heading",
+            &h,
+            "--point=-5,20,-25",
+        ],
+    );
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = header
@@ -123,13 +107,7 @@ fn interp(curve: &[(f64, f64)], w: f64) -> f64 {
 
 #[test]
 fn json_agrees_with_independent_references() {
-    let text = stdout_ok(&liftsim(&[
-        "dnv-splash",
-        "thesis-ss5",
-        "--json",
-        "--set",
-        SHORT,
-    ]));
+    let text = run_cli_ok(BIN, &["dnv-splash", "thesis-ss5", "--json", "--set", SHORT]);
     let v: Value = serde_json::from_str(&text).unwrap();
     let d = &v["dnv"];
     let f = num(d, &["characteristic_hydrodynamic_force_n"]);
@@ -312,13 +290,8 @@ fn bad_input_exits_2_with_one_line() {
         &["dnv-splash", "thesis-ss5", "--tip-sigma-factor", "-1"][..],
         &["dnv-splash", "no-such-scenario-file.toml"][..],
     ] {
-        let o = liftsim(args);
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{err}");
-        assert!(o.stdout.is_empty(), "{args:?}: partial output");
+        assert_fails(&run_cli(BIN, args), &[]);
     }
-    let o = liftsim(&["dnv-splash", "thesis-ss5", "--set", "sea.hs_m=-1"]);
-    assert!(String::from_utf8_lossy(&o.stderr).contains("sea.hs_m"));
+    let o = run_cli(BIN, &["dnv-splash", "thesis-ss5", "--set", "sea.hs_m=-1"]);
+    assert_fails(&o, &["sea.hs_m"]);
 }

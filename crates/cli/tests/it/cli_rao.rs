@@ -1,24 +1,15 @@
 //! `liftsim rao` end to end: the real binary on the bundled vessel files.
 
-use std::path::PathBuf;
-use std::process::Command;
+use liftsim_testkit::cli::{run_cli, run_cli_ok, stderr};
+use liftsim_testkit::models::vessel_file as data;
 
-fn data(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../data/vessels")
-        .join(name)
-}
+const BIN: &str = env!("CARGO_BIN_EXE_liftsim");
 
-fn liftsim(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_liftsim"))
-        .args(args)
-        .output()
-        .expect("run liftsim");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+/// Runs `liftsim` with `args`, expecting exit code 2; its stderr.
+fn refused(args: &[&str]) -> String {
+    let o = run_cli(BIN, args);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    stderr(&o)
 }
 
 fn fields(line: &str) -> Vec<String> {
@@ -28,16 +19,18 @@ fn fields(line: &str) -> Vec<String> {
 #[test]
 fn single_frequency_rows_match_the_library() {
     let file = data("construction_vessel.json");
-    let (code, out, err) = liftsim(&[
-        "rao",
-        file.to_str().unwrap(),
-        "--omega",
-        "0.6",
-        "--heading",
-        "120",
-        "--point=-5,20,-25",
-    ]);
-    assert_eq!(code, 0, "stderr: {err}");
+    let out = run_cli_ok(
+        BIN,
+        &[
+            "rao",
+            file.to_str().unwrap(),
+            "--omega",
+            "0.6",
+            "--heading",
+            "120",
+            "--point=-5,20,-25",
+        ],
+    );
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines[0], "dof,unit,amplitude,phase_deg,re,im");
     assert_eq!(lines.len(), 8, "header, six DOFs, point_up:\n{out}");
@@ -64,8 +57,7 @@ fn single_frequency_rows_match_the_library() {
 #[test]
 fn curve_as_csv_from_a_wamit_file() {
     let file = data("cargo_barge.4");
-    let (code, out, err) = liftsim(&["rao", file.to_str().unwrap(), "--heading", "90"]);
-    assert_eq!(code, 0, "stderr: {err}");
+    let out = run_cli_ok(BIN, &["rao", file.to_str().unwrap(), "--heading", "90"]);
     let lines: Vec<&str> = out.lines().collect();
     let header = fields(lines[0]);
     assert_eq!(header[0], "omega_rad_s");
@@ -81,16 +73,13 @@ fn curve_as_csv_from_a_wamit_file() {
 
 #[test]
 fn errors_exit_2_with_a_message() {
-    let (code, _, err) = liftsim(&["rao", "/nonexistent/vessel.json"]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", "/nonexistent/vessel.json"]);
     assert!(err.contains("/nonexistent/vessel.json"), "{err}");
     let file = data("construction_vessel.json");
     let f = file.to_str().unwrap();
-    let (code, _, err) = liftsim(&["rao", f, "--omega", "-1"]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", f, "--omega", "-1"]);
     assert!(err.contains("--omega"), "{err}");
-    let (code, _, err) = liftsim(&["rao", f, "--point", "1,2"]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", f, "--point", "1,2"]);
     assert!(err.contains("x,y,z"), "{err}");
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.4");
@@ -99,15 +88,13 @@ fn errors_exit_2_with_a_message() {
         "10.0 0.0 1 1.0 0.0 1.0 0.0\n10.0 0.0 1 1.0 0.0 1.0 0.0\n",
     )
     .unwrap();
-    let (code, _, err) = liftsim(&["rao", bad.to_str().unwrap()]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", bad.to_str().unwrap()]);
     assert!(
         err.contains("bad.4:2:") && err.contains("duplicated row"),
         "{err}"
     );
     let txt = dir.path().join("vessel.txt");
     std::fs::write(&txt, "x").unwrap();
-    let (code, _, err) = liftsim(&["rao", txt.to_str().unwrap()]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", txt.to_str().unwrap()]);
     assert!(err.contains("extension"), "{err}");
 }

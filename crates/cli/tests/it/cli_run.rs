@@ -2,33 +2,29 @@
 //! errors for bad input (exit code 2, one message, no partial output).
 
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn liftsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_liftsim"))
-        .args(args)
-        .output()
-        .expect("run liftsim")
-}
+use liftsim_testkit::cli::{assert_fails, run_cli, stdout_ok};
 
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+const BIN: &str = env!("CARGO_BIN_EXE_liftsim");
 
 #[test]
 fn run_writes_timeseries_summary_and_plots() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = dir.path().join("run");
-    let o = liftsim(&[
-        "run",
-        "thesis-ss5",
-        "--quiet",
-        "--set",
-        "simulation.duration_s=20.0",
-        "--out",
-        out.to_str().expect("utf-8"),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run_cli(
+        BIN,
+        &[
+            "run",
+            "thesis-ss5",
+            "--quiet",
+            "--set",
+            "simulation.duration_s=20.0",
+            "--out",
+            out.to_str().expect("utf-8"),
+        ],
+    );
+    stdout_ok(&o);
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).expect("timeseries.csv");
     let header = csv.lines().next().expect("header");
     for col in sim_runner::sample::REQUIRED_COLUMNS {
@@ -61,13 +57,7 @@ fn run_writes_timeseries_summary_and_plots() {
 }
 
 fn assert_clean_failure(o: &Output, out: &Path, needles: &[&str]) {
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(o));
-    let e = stderr(o);
-    assert_eq!(e.trim_end().lines().count(), 1, "one line: {e}");
-    for n in needles {
-        assert!(e.contains(n), "{n:?} not in {e}");
-    }
-    assert!(!e.contains("panicked") && !e.contains("backtrace"), "{e}");
+    assert_fails(o, needles);
     assert!(!out.join("timeseries.csv").exists(), "partial output");
     assert!(!out.join("summary.json").exists(), "partial output");
 }
@@ -75,30 +65,36 @@ fn assert_clean_failure(o: &Output, out: &Path, needles: &[&str]) {
 #[test]
 fn too_large_a_time_step_is_refused() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let o = liftsim(&[
-        "run",
-        "thesis-ss5",
-        "--set",
-        "simulation.dt_s=0.05",
-        "--set",
-        "simulation.output_interval_s=0.05",
-        "--out",
-        dir.path().to_str().expect("utf-8"),
-    ]);
+    let o = run_cli(
+        BIN,
+        &[
+            "run",
+            "thesis-ss5",
+            "--set",
+            "simulation.dt_s=0.05",
+            "--set",
+            "simulation.output_interval_s=0.05",
+            "--out",
+            dir.path().to_str().expect("utf-8"),
+        ],
+    );
     assert_clean_failure(&o, dir.path(), &["simulation.dt_s", "0.05", "must be <="]);
 }
 
 #[test]
 fn payload_starting_above_the_tip_is_refused() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let o = liftsim(&[
-        "run",
-        "thesis-ss5",
-        "--set",
-        "operation.initial_clearance_m=30.0",
-        "--out",
-        dir.path().to_str().expect("utf-8"),
-    ]);
+    let o = run_cli(
+        BIN,
+        &[
+            "run",
+            "thesis-ss5",
+            "--set",
+            "operation.initial_clearance_m=30.0",
+            "--out",
+            dir.path().to_str().expect("utf-8"),
+        ],
+    );
     assert_clean_failure(&o, dir.path(), &["operation.initial_clearance_m", "30"]);
 }
 
@@ -106,14 +102,17 @@ fn payload_starting_above_the_tip_is_refused() {
 fn payload_starting_under_a_crest_is_refused() {
     // 0.1 m above still water, under a 1 m regular wave crest at t = 0.
     let dir = tempfile::tempdir().expect("tempdir");
-    let o = liftsim(&[
-        "run",
-        "regular-wave",
-        "--set",
-        "operation.initial_clearance_m=0.1",
-        "--out",
-        dir.path().to_str().expect("utf-8"),
-    ]);
+    let o = run_cli(
+        BIN,
+        &[
+            "run",
+            "regular-wave",
+            "--set",
+            "operation.initial_clearance_m=0.1",
+            "--out",
+            dir.path().to_str().expect("utf-8"),
+        ],
+    );
     assert_clean_failure(
         &o,
         dir.path(),
@@ -124,11 +123,14 @@ fn payload_starting_under_a_crest_is_refused() {
 #[test]
 fn missing_scenario_file_is_refused() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let o = liftsim(&[
-        "run",
-        "/nonexistent/scenario.toml",
-        "--out",
-        dir.path().to_str().expect("utf-8"),
-    ]);
+    let o = run_cli(
+        BIN,
+        &[
+            "run",
+            "/nonexistent/scenario.toml",
+            "--out",
+            dir.path().to_str().expect("utf-8"),
+        ],
+    );
     assert_clean_failure(&o, dir.path(), &["/nonexistent/scenario.toml"]);
 }

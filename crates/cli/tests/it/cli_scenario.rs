@@ -4,9 +4,10 @@
 //! without a panic or a backtrace.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 use liftsim_scenario::{self as scenario, FileCheck};
+use liftsim_testkit::cli::{assert_fails, run_cli};
 
 const BIN: &str = env!("CARGO_BIN_EXE_liftsim");
 
@@ -38,38 +39,10 @@ fn case(text: &str) -> Case {
     }
 }
 
-fn liftsim(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env_remove("RUST_BACKTRACE")
-        .output()
-        .unwrap()
-}
-
 fn check(path: &Path, extra: &[&str]) -> Output {
     let mut a = vec!["check", path.to_str().unwrap()];
     a.extend_from_slice(extra);
-    liftsim(&a)
-}
-
-/// Exit code 2 and exactly one line on stderr, containing every `needle`.
-fn assert_fails(o: &Output, needles: &[&str]) -> String {
-    let err = String::from_utf8_lossy(&o.stderr).to_string();
-    assert_eq!(o.status.code(), Some(2), "stderr: {err}");
-    assert!(
-        !err.contains("panicked") && !err.to_lowercase().contains("backtrace"),
-        "{err}"
-    );
-    assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
-    for n in needles {
-        assert!(err.contains(n), "missing {n:?} in: {err}");
-    }
-    assert!(
-        o.stdout.is_empty(),
-        "stdout on error: {}",
-        String::from_utf8_lossy(&o.stdout)
-    );
-    err
+    run_cli(BIN, &a)
 }
 
 #[test]
@@ -214,7 +187,7 @@ fn missing_scenario_file() {
     assert_fails(&check(&p, &[]), &["nope.toml", "cannot read"]);
     // A bare name that is no bundled scenario lists the bundled ones.
     assert_fails(
-        &liftsim(&["check", "no-such-scenario"]),
+        &run_cli(BIN, &["check", "no-such-scenario"]),
         &["no-such-scenario", "thesis-ss5"],
     );
 }
@@ -315,7 +288,7 @@ fn bad_set_paths_and_syntax() {
 
 #[test]
 fn scenarios_lists_the_bundled_ones() {
-    let o = liftsim(&["scenarios"]);
+    let o = run_cli(BIN, &["scenarios"]);
     assert_eq!(o.status.code(), Some(0));
     let out = String::from_utf8_lossy(&o.stdout);
     for name in [
@@ -422,7 +395,7 @@ fn an_installed_binary_finds_the_bundled_scenarios_anywhere() {
     let bin = home.path().join("liftsim");
     std::fs::copy(BIN, &bin).unwrap();
     let run = |args: &[&str]| {
-        Command::new(&bin)
+        std::process::Command::new(&bin)
             .args(args)
             .current_dir(home.path())
             .env("HOME", home.path())

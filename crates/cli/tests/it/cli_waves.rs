@@ -2,14 +2,11 @@
 //! output, and exit code 2 with a message naming the argument on bad input.
 
 use std::f64::consts::PI;
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn liftsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_liftsim"))
-        .args(args)
-        .output()
-        .expect("run liftsim")
-}
+use liftsim_testkit::cli::{run_cli, stderr, stdout_ok};
+
+const BIN: &str = env!("CARGO_BIN_EXE_liftsim");
 
 fn csv(out: &Output) -> (String, Vec<(f64, f64)>) {
     let text = String::from_utf8(out.stdout.clone()).expect("utf8");
@@ -26,26 +23,25 @@ fn csv(out: &Output) -> (String, Vec<(f64, f64)>) {
 
 #[test]
 fn spectrum_prints_pm_density_on_an_even_grid() {
-    let out = liftsim(&[
-        "spectrum",
-        "--kind",
-        "pierson-moskowitz",
-        "--hs",
-        "3",
-        "--tp",
-        "9",
-        "--omega-min",
-        "0.2",
-        "--omega-max",
-        "3",
-        "--n",
-        "1401",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_cli(
+        BIN,
+        &[
+            "spectrum",
+            "--kind",
+            "pierson-moskowitz",
+            "--hs",
+            "3",
+            "--tp",
+            "9",
+            "--omega-min",
+            "0.2",
+            "--omega-max",
+            "3",
+            "--n",
+            "1401",
+        ],
     );
+    stdout_ok(&out);
     let (header, rows) = csv(&out);
     assert_eq!(header, "omega_rad_s,s_m2s_rad");
     assert_eq!(rows.len(), 1401);
@@ -67,26 +63,25 @@ fn spectrum_prints_pm_density_on_an_even_grid() {
 
 #[test]
 fn spectrum_jonswap_with_wp_and_dnv_gamma_peaks_at_wp() {
-    let out = liftsim(&[
-        "spectrum",
-        "--kind",
-        "jonswap",
-        "--hs",
-        "2.1",
-        "--wp",
-        "1.25",
-        "--n",
-        "901",
-        "--omega-min",
-        "0.8",
-        "--omega-max",
-        "1.7",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_cli(
+        BIN,
+        &[
+            "spectrum",
+            "--kind",
+            "jonswap",
+            "--hs",
+            "2.1",
+            "--wp",
+            "1.25",
+            "--n",
+            "901",
+            "--omega-min",
+            "0.8",
+            "--omega-max",
+            "1.7",
+        ],
     );
+    stdout_ok(&out);
     let (_, rows) = csv(&out);
     let peak = rows
         .iter()
@@ -114,12 +109,8 @@ fn realise_prints_a_record_with_the_target_hm0() {
         "--dt-s",
         "0.5",
     ];
-    let out = liftsim(&args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = run_cli(BIN, &args);
+    stdout_ok(&out);
     let (header, rows) = csv(&out);
     assert_eq!(header, "t_s,elevation_up_m");
     assert_eq!(rows.len(), 21601);
@@ -130,7 +121,7 @@ fn realise_prints_a_record_with_the_target_hm0() {
     let var = rows.iter().map(|r| (r.1 - mean).powi(2)).sum::<f64>() / n;
     let hm0 = 4.0 * var.sqrt();
     assert!((hm0 / 2.5 - 1.0).abs() < 0.03, "Hm0 {hm0}");
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = stderr(&out);
     assert!(
         err.contains("Hm0") && err.contains("target Hs = 2.5 m"),
         "{err}"
@@ -144,13 +135,13 @@ fn realise_prints_a_record_with_the_target_hm0() {
         .unwrap_or_else(|| panic!("no Hm0 in {err:?}"));
     assert!((printed - hm0).abs() < 1e-4, "stderr {err} vs Hm0 {hm0}");
     // same seed: bitwise the same output
-    let again = liftsim(&args);
+    let again = run_cli(BIN, &args);
     assert_eq!(out.stdout, again.stdout);
 }
 
 fn assert_rejected(args: &[&str], arg: &str) {
-    let out = liftsim(args);
-    let err = String::from_utf8_lossy(&out.stderr);
+    let out = run_cli(BIN, args);
+    let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "args {args:?}: stderr {err}");
     assert!(out.stdout.is_empty() || !String::from_utf8_lossy(&out.stdout).contains("\n0"));
     assert!(
@@ -303,27 +294,24 @@ fn bad_input_exits_2_naming_the_argument() {
         assert_rejected(&a, name);
     }
     // and a good realise call with finite depth works
-    let out = liftsim(
+    let out = run_cli(
+        BIN,
         &with("--depth", "30")
             .iter()
             .map(String::as_str)
             .collect::<Vec<_>>(),
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    stdout_ok(&out);
 }
 
 #[test]
 fn help_lists_the_wave_subcommands() {
-    let out = liftsim(&["--help"]);
+    let out = run_cli(BIN, &["--help"]);
     assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("spectrum") && text.contains("realise"));
     for sub in ["spectrum", "realise"] {
-        let out = liftsim(&[sub, "--help"]);
+        let out = run_cli(BIN, &[sub, "--help"]);
         assert!(out.status.success());
         let t = String::from_utf8_lossy(&out.stdout);
         assert!(t.contains("--hs") && t.contains("--kind"), "{t}");

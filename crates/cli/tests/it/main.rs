@@ -1,7 +1,6 @@
 //! The integration tests of `cli`, one test binary with a module
 //! per topic (one link instead of one per file).
 
-mod architecture;
 mod cli_dnv_splash;
 mod cli_rao;
 mod cli_run;
