@@ -2,12 +2,13 @@
 //! `thesis-ss5` scenario (Pierson-Moskowitz Hs 3 m, 200 wave components,
 //! RAO vessel, fixed crane tip, elastic wire, winch, splash-zone hydro)
 //! run for 300 s simulated at the accuracy-validated time step 0.01 s
-//! (`crates/testkit/tests/it/time_step.rs`, docs/performance.md) with `none`, `wave-sync` and
-//! `heave` control, and with `none` at 0.005 s for comparison; and `none`
-//! at 0.01 s with the old exact re-anchoring every 10 steps
+//! (`crates/testkit/tests/it/time_step.rs`, docs/performance.md) with
+//! `none`, `wave-sync` and `heave` control, and with `none` at 0.005 s for
+//! comparison; and `none`
+//! at 0.01 s with an exact re-anchoring every 10 steps
 //! (`..._anchor_every_10`) and with the incremental anchor moved every
 //! step (`..._anchor_every_1`) against the default (incremental, every 2
-//! steps; engine/anchor.rs).
+//! steps; crates/waves/src/probe/anchor.rs).
 //!
 //! Scenario loading, wave realisation, RAO interpolation and engine
 //! construction are outside the timed part: each iteration times one
