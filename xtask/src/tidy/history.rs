@@ -52,6 +52,10 @@ pub const PHRASES: &[&str] = &[
     "now the default",
     // Narrates a replacement instead of naming what is there.
     "was replaced",
+    // Keeps superseded figures in the text; git keeps them.
+    "kept for the record",
+    // The project's working sessions are its process, not the code.
+    "this session",
 ];
 
 /// What is wrong with one line of text, if anything.
