@@ -1,8 +1,9 @@
 //! The in-process [`CaseRunner`]: each case-seed is one library call into
 //! crate liftsim-scenario (`load_scenario` with the overrides and the seed as
 //! `--set` expressions, then `run_scenario`), on the sweep's worker
-//! thread. No process start, no temporary directory, no JSON round trip
-//! of the summary; the same numbers as `liftsim run` writes.
+//! thread. No process start, no temporary directory, no file: the summary
+//! is converted to a JSON value in memory and flattened as `summary.json`
+//! would be, so the numbers are the ones `liftsim run` writes.
 
 use std::path::Path;
 
