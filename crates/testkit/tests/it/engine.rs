@@ -2,7 +2,7 @@
 //! ideal heave compensation on a regular wave, and the set-up errors.
 
 use liftsim_scenario::{RunResult, run_scenario};
-use liftsim_testkit::scenarios::{bundled as scenario, run};
+use liftsim_testkit::scenarios::{bundled as scenario, bundled_run, run};
 use liftsim_validation::check;
 
 #[test]
@@ -142,8 +142,8 @@ fn ideal_heave_compensation_holds_the_payload_still_in_air() {
     with.push("control.mode=\"heave\"");
     let mut without: Vec<&str> = sets.to_vec();
     without.push("control.mode=\"none\"");
-    let c = run(&scenario("regular-wave", &with));
-    let n = run(&scenario("regular-wave", &without));
+    let c = bundled_run("regular-wave", &with);
+    let n = bundled_run("regular-wave", &without);
     let eff_c = c
         .summary
         .metrics
@@ -184,23 +184,23 @@ fn jointed_cranes_put_the_tip_where_their_geometry_says() {
     // (-5, 15, -5) with a 20.6155 m leg both reach the thesis's fixed tip
     // (-5, 20, -25): the runs must agree with the fixed-tip run.
     let base = ["simulation.duration_s=20.0"];
-    let fixed = run(&scenario("thesis-ss5", &base));
-    let boom = run(&scenario(
+    let fixed = bundled_run("thesis-ss5", &base);
+    let boom = bundled_run(
         "thesis-ss5",
         &[
             base[0],
             "crane={type=\"nodding-boom\", base_body_m=[-5.0, 0.0, -25.0], slew_deg=90.0, \
              boom_length_m=20.0, luff_deg=0.0}",
         ],
-    ));
-    let frame = run(&scenario(
+    );
+    let frame = bundled_run(
         "thesis-ss5",
         &[
             base[0],
             "crane={type=\"a-frame\", base_body_m=[-5.0, 15.0, -5.0], azimuth_deg=90.0, \
              leg_length_m=20.615528, angle_deg=14.036243}",
         ],
-    ));
+    );
     let m = |r: &RunResult| r.summary.metrics.clone();
     let rel = |a: f64, b: f64| ((a - b) / b).abs();
     for (name, other, tol) in [("nodding boom", &boom, 1e-9), ("a-frame", &frame, 1e-5)] {

@@ -10,7 +10,7 @@ use sim_runner::operation::Transitions;
 use std::path::Path;
 
 use liftsim_scenario::{ReferencePath, Scenario, parse_scenario, resolve_scenario_path};
-use liftsim_testkit::scenarios::{bundled as scenario, run};
+use liftsim_testkit::scenarios::{bundled as scenario, bundled_run};
 
 fn path_of(s: &Scenario) -> ReferencePath {
     ReferencePath::new(&s.plan().unwrap(), s.payload.height_m())
@@ -256,10 +256,10 @@ fn stiff_winch_stops_the_lowering_without_slack_with_a_ramp() {
         "sea.seed=1",
         "simulation.duration_s=95.0",
     ];
-    let ramp = run(&scenario("thesis-ss3", &stiff));
+    let ramp = bundled_run("thesis-ss3", &stiff);
     let mut sets = stiff.to_vec();
     sets.push("operation.transitions=\"step\"");
-    let step = run(&scenario("thesis-ss3", &sets));
+    let step = bundled_run("thesis-ss3", &sets);
 
     // Submerged weight of the 21 t, 2.5 m sphere: (m - rho V) g.
     let v = std::f64::consts::PI / 6.0 * 2.5f64.powi(3);
