@@ -8,7 +8,9 @@
 //! at 0.01 s with an exact re-anchoring every 10 steps
 //! (`..._anchor_every_10`) and with the incremental anchor moved every
 //! step (`..._anchor_every_1`) against the default (incremental, every 2
-//! steps; crates/waves/src/probe/anchor.rs).
+//! steps; crates/waves/src/probe/anchor.rs); and `none` at 0.005 s with
+//! the vessel evaluated every step (`..._vessel_every_step`) against its
+//! coarse grid (sim-runner's `engine::vessel_grid`).
 //!
 //! Scenario loading, wave realisation, RAO interpolation and engine
 //! construction are outside the timed part: each iteration times one
@@ -40,14 +42,26 @@ fn scenario(mode: &str, dt_s: f64) -> Scenario {
     load_scenario(&path, &sets, FileCheck::Check).expect("thesis-ss5 loads")
 }
 
-/// The engine for `s`; with `anchor_interval` the wave anchor is moved
-/// exactly every that many steps (an alternative to the anchor that
-/// follows the payload, to measure its cost) instead of following the
-/// payload every step.
-fn engine(s: &Scenario, anchor_interval: Option<u32>) -> Engine<Stock> {
+/// How a bench case departs from the engine's defaults.
+#[derive(Clone, Copy, Default)]
+struct Variant {
+    /// The wave anchor moved exactly every that many steps (an
+    /// alternative to the anchor that follows the payload, to measure its
+    /// cost) instead of following the payload every 2 steps.
+    anchor_interval: Option<u32>,
+    /// The vessels' coarse grid step, s (0: the vessels evaluated every
+    /// step, to measure what the coarse grid saves).
+    vessel_grid_step_s: Option<f64>,
+}
+
+/// The engine for `s` in variant `v`.
+fn engine(s: &Scenario, v: Variant) -> Engine<Stock> {
     let (mut setup, metrics) = engine_setup(s).expect("engine setup");
-    if let Some(k) = anchor_interval {
+    if let Some(k) = v.anchor_interval {
         setup.anchor_interval_steps = k;
+    }
+    if let Some(h) = v.vessel_grid_step_s {
+        setup.vessel_grid_step_s = h;
     }
     Engine::new(setup, metrics).expect("engine")
 }
@@ -59,15 +73,23 @@ fn thread_cpu_s() -> Option<f64> {
     Some(ns * 1e-9)
 }
 
-/// With `LIFTSIM_BENCH_ONE_RUN=MODE,DT` set, the bench makes one run and
-/// exits (for profiling under callgrind or perf without criterion's loop).
+/// With `LIFTSIM_BENCH_ONE_RUN=MODE,DT[,VESSEL_GRID_STEP_S]` set, the
+/// bench makes one run and exits (for profiling under callgrind or perf
+/// without criterion's loop).
 fn one_run_from_env() -> bool {
     let Ok(spec) = std::env::var("LIFTSIM_BENCH_ONE_RUN") else {
         return false;
     };
-    let (mode, dt) = spec.split_once(',').unwrap_or(("none", "0.005"));
-    let s = scenario(mode, dt.parse().expect("LIFTSIM_BENCH_ONE_RUN=MODE,DT"));
-    let e = engine(&s, None);
+    let mut fields = spec.split(',');
+    let mode = fields.next().unwrap_or("none");
+    let dt = fields.next().unwrap_or("0.005");
+    let usage = "LIFTSIM_BENCH_ONE_RUN=MODE,DT[,VESSEL_GRID_STEP_S]";
+    let s = scenario(mode, dt.parse().expect(usage));
+    let v = Variant {
+        vessel_grid_step_s: fields.next().map(|h| h.parse().expect(usage)),
+        ..Variant::default()
+    };
+    let e = engine(&s, v);
     let out = e.run(&mut |_| {}).expect("run");
     eprintln!(
         "{mode} dt {dt}: {} steps, wall {:.3} s, max tension {:.1} N",
@@ -84,24 +106,36 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10)
         .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(8));
-    for (mode, dt, anchor) in [
-        ("none", 0.01, None),
-        ("none", 0.01, Some(10)),
-        ("none", 0.01, Some(1)),
-        ("wave-sync", 0.01, None),
-        ("heave", 0.01, None),
-        ("none", 0.005, None),
+    let anchor = |k| Variant {
+        anchor_interval: Some(k),
+        ..Variant::default()
+    };
+    let vessel_every_step = Variant {
+        vessel_grid_step_s: Some(0.0),
+        ..Variant::default()
+    };
+    for (mode, dt, variant) in [
+        ("none", 0.01, Variant::default()),
+        ("none", 0.01, anchor(10)),
+        ("none", 0.01, anchor(1)),
+        ("wave-sync", 0.01, Variant::default()),
+        ("heave", 0.01, Variant::default()),
+        ("none", 0.005, Variant::default()),
+        ("none", 0.005, vessel_every_step),
     ] {
         let s = scenario(mode, dt);
-        let name = match anchor {
-            Some(k) => format!("{mode}_dt{dt}_anchor_every_{k}"),
-            None => format!("{mode}_dt{dt}"),
-        };
+        let mut name = format!("{mode}_dt{dt}");
+        if let Some(k) = variant.anchor_interval {
+            name += &format!("_anchor_every_{k}");
+        }
+        if variant.vessel_grid_step_s.is_some() {
+            name += "_vessel_every_step";
+        }
         // Real-time factor of the fastest of 5 runs: the engine's own wall
         // clock around the step loop, and the thread's on-CPU time.
         let (best, best_cpu) = (0..5)
             .map(|_| {
-                let e = engine(&s, anchor);
+                let e = engine(&s, variant);
                 let c0 = thread_cpu_s();
                 let out = e.run(&mut |_| {}).expect("run");
                 let cpu = match (c0, thread_cpu_s()) {
@@ -129,7 +163,7 @@ fn bench(c: &mut Criterion) {
         );
         g.bench_function(&name, |b| {
             b.iter_batched(
-                || engine(&s, anchor),
+                || engine(&s, variant),
                 |e| e.run(&mut |_| {}).expect("run"),
                 BatchSize::LargeInput,
             )

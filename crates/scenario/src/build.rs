@@ -115,6 +115,7 @@ pub fn engine_setup(s: &Scenario) -> Result<(EngineSetup<Stock>, MetricsConfig),
         reference,
         deck,
         anchor_interval_steps: sim_runner::engine::setup::ANCHOR_INTERVAL_STEPS,
+        vessel_grid_step_s: sim_runner::engine::vessel_grid::MAX_GRID_STEP_S,
         max_omega_dt: sim_runner::engine::setup::MAX_OMEGA_DT,
         velocity_feedforward: s.control.feedforward == Feedforward::Velocity,
         initial_swing_rad: [

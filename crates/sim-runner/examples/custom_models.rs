@@ -173,6 +173,7 @@ fn lowering(gain: f64, duration_s: f64) -> Result<(f64, f64, u64), Box<dyn std::
         reference: ReferencePath::new(&plan, payload.height_m()),
         deck: None,
         anchor_interval_steps: sim_runner::engine::setup::ANCHOR_INTERVAL_STEPS,
+        vessel_grid_step_s: sim_runner::engine::vessel_grid::MAX_GRID_STEP_S,
         max_omega_dt: sim_runner::engine::setup::MAX_OMEGA_DT,
         velocity_feedforward: true,
         initial_swing_rad: [0.0, 0.0],

@@ -17,7 +17,7 @@
 //! The NED state then is `eta = [x_v + Rz(psi_0) [surge, sway, 0],
 //! z_v + heave, roll, pitch, psi_0 + yaw]` (the RAO angles are small, and
 //! to first order equal to the zyx Euler angles), and `nu`, `nu_dot` follow
-//! exactly from [`crate::kinematics::state_from_eta`].
+//! exactly from [`VesselState::from_eta`].
 //!
 //! A second vessel in the same wave field is just another [`RaoVessel`]
 //! built from the same components at its own [`Placement`]; both can be
@@ -36,7 +36,6 @@ use liftsim_core::phasor::PhasorClock;
 use liftsim_core::vessel::{VesselMotion, VesselState};
 use liftsim_core::wave::{WaveComponent, WaveField};
 
-use crate::kinematics::state_from_eta;
 use crate::table::{C64, RaoTable};
 use crate::{Dof, Error};
 
@@ -292,7 +291,7 @@ impl RaoVessel {
         ];
         let eta_dot = [xd, yd, m.rate[2], m.rate[3], m.rate[4], m.rate[5]];
         let eta_ddot = [xdd, ydd, m.accel[2], m.accel[3], m.accel[4], m.accel[5]];
-        state_from_eta(&eta, &eta_dot, &eta_ddot)
+        VesselState::from_eta(&eta, &eta_dot, &eta_ddot)
     }
 
     /// The vessel state at the clock's time: the fixed-step path for the

@@ -9,6 +9,8 @@
 //!   second vessel) evaluated on the step grid with one shared
 //!   [`liftsim_core::phasor::PhasorClock`], the sea taken at a probe that
 //!   follows the payload.
+//! * [`vessel_grid`]: the vessels evaluated every few steps on a coarse
+//!   grid and interpolated (quintic Hermite, [`hermite`]) in between.
 //! * [`midpoint`]: the RK4 midpoint's prescribed inputs, interpolated from
 //!   both ends of the step (quintic Hermite).
 //! * [`stage`]: the integrated part's right-hand side (payload on the wire,
@@ -35,11 +37,13 @@
 //! order), the tip offsets to first order. A zero-order hold would lag a moving
 //! reference by half a step, an O(dt) error that dominated the dt study.
 
+pub mod hermite;
 pub mod midpoint;
 pub mod prescribed;
 pub mod run;
 pub mod setup;
 pub mod stage;
+pub mod vessel_grid;
 
 pub use run::{Engine, RunOutput};
 pub use setup::{DeckContact, DeckTarget, EngineSetup, Models, Stock, WithController, WithLift};

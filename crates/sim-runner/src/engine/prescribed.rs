@@ -2,7 +2,8 @@
 //! `t_n = n dt`: vessel motion, crane-tip motion, the sea at the payload,
 //! and the second vessel's landing point. The RK4 midpoint between two
 //! grid instants is interpolated from them ([`super::midpoint`]), not
-//! evaluated.
+//! evaluated; the vessels are evaluated on a coarser grid still and
+//! interpolated on the step grid ([`super::vessel_grid`]).
 //!
 //! One [`PhasorClock`] over the sea's frequencies
 //! ([`SeaModel::clock_omega_rad_s`]) serves every linear response: a
@@ -22,11 +23,12 @@ use crane_kinematics::{TipMotionNed, tip_motion_ned};
 use liftsim_core::hydro::HydroForceModel;
 use liftsim_core::motion::{CraneModel, PointMotion, TipOffset};
 use liftsim_core::phasor::PhasorClock;
-use liftsim_core::vessel::{VesselMotion, VesselState};
+use liftsim_core::vessel::VesselState;
 use liftsim_core::wave::{ParticleKinematics, SeaKinematics, SeaModel, SurfaceKinematics};
 use liftsim_core::{Ned, Vec3};
 
 use super::setup::{DeckTarget, Models};
+use super::vessel_grid::{self, VesselGrid};
 use crate::Error;
 
 /// The prescribed values at one instant of the step grid (or, interpolated,
@@ -66,26 +68,33 @@ pub struct Prescribed<M: Models> {
     probe: <M::Sea as SeaModel>::Probe,
     origin: <M::Sea as SeaModel>::SurfacePoint,
     vessel: M::Vessel,
+    vessel_grid: VesselGrid,
     deck: Option<DeckTarget<M::DeckVessel>>,
+    deck_grid: Option<VesselGrid>,
     crane: M::Crane,
 }
 
 impl<M: Models> Prescribed<M> {
-    /// At `t = 0`, advancing `step_s` per [`Self::advance`], the probe at
-    /// `probe_m`.
+    /// At `t = 0`, advancing `step_s` per [`Self::advance`], the vessels
+    /// on a grid of at most `vessel_grid_step_s`, the probe at `probe_m`.
     pub fn new(
         sea: M::Sea,
         vessel: M::Vessel,
         deck: Option<DeckTarget<M::DeckVessel>>,
         crane: M::Crane,
         step_s: f64,
+        vessel_grid_step_s: f64,
         probe_m: Vec3<Ned>,
     ) -> Result<Self, Error> {
-        let clock = PhasorClock::new(&sea.clock_omega_rad_s(), 0.0, step_s)?;
-        vessel.check_clock(&clock)?;
-        if let Some(d) = &deck {
-            d.vessel.check_clock(&clock)?;
-        }
+        let omega = sea.clock_omega_rad_s();
+        let clock = PhasorClock::new(&omega, 0.0, step_s)?;
+        let omega_max = omega.iter().copied().fold(0.0, f64::max);
+        let k = vessel_grid::substeps(step_s, omega_max, vessel_grid_step_s);
+        let vessel_grid = VesselGrid::new(&vessel, &omega, step_s, k)?;
+        let deck_grid = match &deck {
+            Some(d) => Some(VesselGrid::new(&d.vessel, &omega, step_s, k)?),
+            None => None,
+        };
         let probe = sea.probe(&clock, probe_m);
         let origin = sea.surface_point(0.0, 0.0);
         Ok(Self {
@@ -94,7 +103,9 @@ impl<M: Models> Prescribed<M> {
             probe,
             origin,
             vessel,
+            vessel_grid,
             deck,
+            deck_grid,
             crane,
         })
     }
@@ -179,6 +190,10 @@ impl<M: Models> Prescribed<M> {
     /// Moves the clock one step (`step_s` of [`Self::new`]) forward.
     pub fn advance(&mut self) {
         self.clock.advance();
+        self.vessel_grid.advance(&self.vessel);
+        if let (Some(g), Some(d)) = (&mut self.deck_grid, &self.deck) {
+            g.advance(&d.vessel);
+        }
     }
 
     /// Wave elevation at the NED origin, m, up, at the clock's time.
@@ -188,7 +203,7 @@ impl<M: Models> Prescribed<M> {
 
     /// The vessel state at the clock's time.
     pub fn vessel_state(&self) -> VesselState {
-        self.vessel.state_on(&self.clock)
+        self.vessel_grid.state()
     }
 
     /// The crane tip in NED for vessel state `vessel` with the controller's
@@ -213,10 +228,13 @@ impl<M: Models> Prescribed<M> {
     pub fn instant(&self, offset: &TipOffset, since_step_s: f64) -> Instant {
         let vessel = self.vessel_state();
         let tip = self.tip(&vessel, offset, since_step_s);
-        let deck = self.deck.as_ref().map(|d| {
-            let s = d.vessel.state_on(&self.clock);
-            tip_motion_ned(&s, &PointMotion::fixed(d.point_body_m))
-        });
+        let deck = match (&self.deck, &self.deck_grid) {
+            (Some(d), Some(g)) => Some(tip_motion_ned(
+                &g.state(),
+                &PointMotion::fixed(d.point_body_m),
+            )),
+            _ => None,
+        };
         let mut instant = Instant {
             t_s: self.clock.time_s(),
             vessel,

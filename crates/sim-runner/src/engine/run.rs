@@ -140,6 +140,7 @@ impl<M: Models> Engine<M> {
             setup.deck,
             setup.crane,
             dt,
+            setup.vessel_grid_step_s,
             Vec3::new(tip_rest.position_m.x(), tip_rest.position_m.y(), 0.0),
         )?;
         let x_like = setup

@@ -147,6 +147,10 @@ pub struct EngineSetup<M: Models> {
     /// Steps between moves of the wave anchor that follows the payload
     /// (>= 1; [`ANCHOR_INTERVAL_STEPS`]).
     pub anchor_interval_steps: u32,
+    /// Longest step of the vessels' coarse grid, s
+    /// ([`super::vessel_grid::MAX_GRID_STEP_S`]; at most `dt_s`: every
+    /// step evaluated).
+    pub vessel_grid_step_s: f64,
     /// Largest `omega dt` accepted for the fastest linear mode
     /// ([`MAX_OMEGA_DT`]).
     pub max_omega_dt: f64,
@@ -185,6 +189,7 @@ impl<M: Models> EngineSetup<M> {
             reference: self.reference,
             deck: self.deck,
             anchor_interval_steps: self.anchor_interval_steps,
+            vessel_grid_step_s: self.vessel_grid_step_s,
             max_omega_dt: self.max_omega_dt,
             velocity_feedforward: self.velocity_feedforward,
             initial_swing_rad: self.initial_swing_rad,
@@ -209,6 +214,7 @@ impl<M: Models> EngineSetup<M> {
             reference: self.reference,
             deck: self.deck,
             anchor_interval_steps: self.anchor_interval_steps,
+            vessel_grid_step_s: self.vessel_grid_step_s,
             max_omega_dt: self.max_omega_dt,
             velocity_feedforward: self.velocity_feedforward,
             initial_swing_rad: self.initial_swing_rad,
