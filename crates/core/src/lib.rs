@@ -11,6 +11,8 @@
 //! * [`phasor`]: the rotating-phasor bank that makes per-step evaluation of
 //!   N harmonic components cost O(N) with no trigonometric call.
 //! * [`ode`]: the fixed-step classical Runge-Kutta stepper.
+//! * [`simd`]: runtime dispatch of hot loops to the CPU's widest SIMD
+//!   instruction set, bitwise the same results on each.
 //!
 //! And the seams the engine composes the subsystems through, each a trait
 //! with the types it exchanges (docs/ARCHITECTURE.md lists who implements
@@ -39,6 +41,7 @@ pub mod lift;
 pub mod motion;
 pub mod ode;
 pub mod phasor;
+pub mod simd;
 pub mod thesis;
 pub mod vessel;
 pub mod wave;

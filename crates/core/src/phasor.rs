@@ -85,9 +85,15 @@ impl PhasorClock {
         if self.step.is_multiple_of(self.resync_interval) {
             self.resync();
         } else {
-            for (u, r) in self.u.iter_mut().zip(&self.rot) {
-                *u *= *r;
-            }
+            let (u, rot) = (&mut self.u, &self.rot);
+            crate::simd::widest(
+                #[inline(always)]
+                || {
+                    for (u, r) in u.iter_mut().zip(rot) {
+                        *u *= *r;
+                    }
+                },
+            );
         }
     }
 

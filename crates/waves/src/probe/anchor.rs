@@ -52,7 +52,7 @@ const C6: f64 = 1.0 / 720.0;
 
 /// `(sin a, cos a)`: Taylor series to `a^7` / `a^6` for `|a| <= SMALL_ANGLE`
 /// (error <= `a^8/8!`), else `a.sin_cos()`.
-#[inline]
+#[inline(always)]
 pub fn small_sin_cos(a: f64) -> (f64, f64) {
     if a.abs() <= SMALL_ANGLE {
         let a2 = a * a;
@@ -66,7 +66,7 @@ pub fn small_sin_cos(a: f64) -> (f64, f64) {
 
 /// `(sinh b, cosh b)`: Taylor series to `b^7` / `b^6` for
 /// `|b| <= SMALL_ANGLE` (error <= `1.001 b^8/8!`), else the library's.
-#[inline]
+#[inline(always)]
 pub fn small_sinh_cosh(b: f64) -> (f64, f64) {
     if b.abs() <= SMALL_ANGLE {
         let b2 = b * b;
@@ -217,7 +217,10 @@ impl FollowingAnchor {
         self.y_m = y_m;
         // |k (dx cos + dy sin)| <= k_max (|dx| + |dy|): one test for all.
         if self.k_max * (dx.abs() + dy.abs()) <= SMALL_ANGLE {
-            self.rotate(dx, dy, clock, small_sin_cos)
+            liftsim_core::simd::widest(
+                #[inline(always)]
+                || self.rotate(dx, dy, clock, small_sin_cos),
+            )
         } else {
             self.rotate(dx, dy, clock, f64::sin_cos)
         }
@@ -283,11 +286,17 @@ impl FollowingAnchor {
         if dz == 0.0 {
             // Nothing to move (clear of the water, or a resync).
         } else if self.k_max * dz.abs() <= SMALL_ANGLE {
-            self.deepen(dz, small_sinh_cosh);
+            liftsim_core::simd::widest(
+                #[inline(always)]
+                || self.deepen(dz, small_sinh_cosh),
+            );
         } else {
             self.deepen(dz, |b| (b.sinh(), b.cosh()));
         }
-        self.write_rows(rows, clock)
+        liftsim_core::simd::widest(
+            #[inline(always)]
+            || self.write_rows(rows, clock),
+        )
     }
 
     #[inline(always)]
@@ -304,6 +313,7 @@ impl FollowingAnchor {
 
     /// Writes the rows from the factors and sums them at the clock's time
     /// (as `WaveRows::responses`).
+    #[inline(always)]
     fn write_rows(&self, rows: &mut [WaveRow], clock: &PhasorClock) -> [[f64; WAVE_LANES]; 3] {
         let mut sums = [[0.0; WAVE_LANES]; 3];
         let n = self.n.min(rows.len());

@@ -70,16 +70,23 @@ impl WaveRow {
 
 /// Value, rate and acceleration of every lane at the clock's time: per
 /// lane exactly the arithmetic of [`PhasorClock::response`], in the same
-/// order. Not inlined: with every lane's three sums live the compiler
+/// order, compiled for the CPU's widest SIMD instruction set
+/// ([`liftsim_core::simd::widest`]: the same bits on each). Not inlined: with every lane's three sums live the compiler
 /// vectorizes the lanes uniformly (inlined, it drops the unused sums and
 /// leaves a slower mix of scalar and vector code).
 #[inline(never)]
 fn responses(rows: &[WaveRow], clock: &PhasorClock) -> [[f64; WAVE_LANES]; 3] {
-    let mut sums = [[0.0; WAVE_LANES]; 3];
-    for ((row, u), &w) in rows.iter().zip(clock.phasors()).zip(clock.omega_rad_s()) {
-        row.accumulate(*u, w, &mut sums);
-    }
-    sums
+    liftsim_core::simd::widest(
+        #[inline(always)]
+        || {
+            let mut sums = [[0.0; WAVE_LANES]; 3];
+            let (u, w) = (clock.phasors(), clock.omega_rad_s());
+            for ((row, u), &w) in rows.iter().zip(u).zip(w) {
+                row.accumulate(*u, w, &mut sums);
+            }
+            sums
+        },
+    )
 }
 
 /// Surface and water particle kinematics and jerk from the fused lanes'
