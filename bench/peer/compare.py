@@ -8,7 +8,7 @@ Runs `liftsim run thesis-ss5 --quiet --set simulation.duration_s=300 --out
 numba and numpy: bench/peer/requirements.txt) --runs times each,
 alternating, and prints for each the best wall clock of the whole process
 (and its CPU time, user + system), the peer's best compile and run-only
-times, the ratios, the tension statistics of both (a sanity check, not
+times, liftsim's step loop (summary.json `wall_seconds`), the ratios, the tension statistics of both (a sanity check, not
 equality: the peer is 1-D and has its own random phases), the load
 average before and after, and the CPU model.
 
@@ -89,22 +89,27 @@ def main():
 
     ls_wall = min(r[0] for r in ls)
     ls_cpu = min(r[1] for r in ls)
+    ls_loop = min(r[2]["wall_seconds"] for r in ls)
     py_wall = min(r[0] for r in py)
     py_cpu = min(r[1] for r in py)
     py_run = min(r[2]["run_s"] for r in py)
     py_run_cpu = min(r[2]["run_cpu_s"] for r in py)
     py_comp = min(r[2]["compile_s"] for r in py)
     py_comp_cpu = min(r[2]["compile_cpu_s"] for r in py)
+    py_start = min(r[0] - r[2]["setup_s"] - r[2]["compile_s"] - r[2]["run_s"] for r in py)
     s, p = ls[0][2], py[0][2]
 
     print(f"thesis-ss5, {a.duration:g} s simulated, best of {a.runs} (wall clock; CPU = user + sys)")
     print(f"  liftsim whole process  {ls_wall:7.3f} s wall  {ls_cpu:7.3f} s CPU   ({liftsim})")
+    print(f"  liftsim step loop      {ls_loop:7.3f} s wall                 (summary.json wall_seconds)")
     print(f"  numba   whole process  {py_wall:7.3f} s wall  {py_cpu:7.3f} s CPU")
+    print(f"  numba   interpreter start and imports {py_start:.3f} s wall")
     print(f"  numba   compile        {py_comp:7.3f} s wall  {py_comp_cpu:7.3f} s CPU")
     print(f"  numba   run only       {py_run:7.3f} s wall  {py_run_cpu:7.3f} s CPU")
     print(f"  ratio numba / liftsim: whole process {py_wall / ls_wall:.1f}x wall "
           f"({py_cpu / ls_cpu:.1f}x CPU); numba run only / liftsim whole process "
-          f"{py_run / ls_wall:.1f}x wall ({py_run_cpu / ls_cpu:.1f}x CPU)")
+          f"{py_run / ls_wall:.1f}x wall ({py_run_cpu / ls_cpu:.1f}x CPU); numba run only / "
+          f"liftsim step loop {py_run / ls_loop:.1f}x wall")
     print("  tension (max / min / mean / std):")
     print(f"    liftsim {kn(s['max_wire_tension_n'])} / {kn(s['min_wire_tension_n'])} / "
           f"{kn(s['mean_wire_tension_n'])} / {kn(s['std_wire_tension_n'])}")
