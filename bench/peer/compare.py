@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """liftsim against its Python/numba peer on the thesis-ss5 lowering, 300 s.
 
-    /work/venv-peer/bin/python bench/peer/compare.py [--liftsim PATH] [--runs 5]
+    .venv-peer/bin/python bench/peer/compare.py [--liftsim PATH] [--runs 5]
 
 Runs `liftsim run thesis-ss5 --quiet --set simulation.duration_s=300 --out
 <tmp>` and `bench/peer/lowering_numba.py` (with this Python, which needs
