@@ -80,6 +80,15 @@ pub enum Error {
         /// What went wrong.
         message: String,
     },
+    /// `cargo xtask results` could not render a page: a broken marker, an
+    /// unknown block, or a CSV without the record or column it needs.
+    #[error("{path}: {message}")]
+    Results {
+        /// The page concerned.
+        path: PathBuf,
+        /// What went wrong (with the page's line).
+        message: String,
+    },
     /// The worker thread pool could not be built.
     #[error("thread pool: {0}")]
     ThreadPool(String),

@@ -22,6 +22,10 @@ Tasks:
   validate [--out FILE] [--keep-log FILE] [--from-log FILE]
               run the whole test suite and write docs/validation.md
               (every validation check, its tolerance and measured error)
+  results [--check]
+              rewrite the generated tables of docs/results.md and
+              docs/results/campaigns.md from docs/results/*/*.csv
+              (--check: only list the stale pages, exit 1 if any)
   tidy        check module docs, dependency direction, docs/ARCHITECTURE.md's
               code map, docs without history, results pages' commands
   help        print this help
@@ -110,6 +114,12 @@ enum Task {
         /// Do not run the suite: render this saved log.
         #[arg(long, conflicts_with = "keep_log")]
         from_log: Option<PathBuf>,
+    },
+    /// Rewrite the results pages' generated tables from the campaign CSVs.
+    Results {
+        /// Do not write: list the stale pages and fail if there are any.
+        #[arg(long)]
+        check: bool,
     },
     /// Check the repository's structure and docs (xtask/src/tidy.rs).
     Tidy,
@@ -286,6 +296,24 @@ fn run(task: Task) -> Result<ExitCode, xtask::Error> {
                 ExitCode::FAILURE
             })
         }
+        Task::Results { check } => {
+            let stale = xtask::results::results(&validate::workspace_root(), check)?;
+            for p in &stale {
+                if check {
+                    println!("stale: {} (run `cargo xtask results`)", p.display());
+                } else {
+                    println!("wrote {}", p.display());
+                }
+            }
+            if stale.is_empty() {
+                println!("results pages: up to date");
+            }
+            Ok(if check && !stale.is_empty() {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            })
+        }
         Task::Tidy => {
             let failures = xtask::tidy::tidy(&validate::workspace_root())?;
             for f in &failures {
@@ -309,7 +337,7 @@ fn main() -> ExitCode {
             print!("{HELP}");
             return ExitCode::SUCCESS;
         }
-        Some("sweep" | "merge" | "validate" | "tidy") => {}
+        Some("sweep" | "merge" | "validate" | "results" | "tidy") => {}
         Some(other) => {
             eprintln!("error: unknown task `{other}`\n\n{HELP}");
             return ExitCode::from(2);

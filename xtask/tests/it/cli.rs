@@ -27,6 +27,7 @@ fn no_argument_prints_the_task_list() {
         s.contains("sweep CAMPAIGN.toml")
             && s.contains("merge")
             && s.contains("validate")
+            && s.contains("results [--check]")
             && s.contains("tidy"),
         "{s}"
     );

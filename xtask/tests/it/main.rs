@@ -2,6 +2,7 @@
 //! per topic (one link instead of one per file).
 
 mod cli;
+mod results;
 mod sim_runner;
 mod sweep;
 mod tidy;
