@@ -11,6 +11,7 @@
 //! * [`phasor`]: the rotating-phasor bank that makes per-step evaluation of
 //!   N harmonic components cost O(N) with no trigonometric call.
 //! * [`ode`]: the fixed-step classical Runge-Kutta stepper.
+//! * [`current`]: a steady current against depth, as a sampled table.
 //!
 //! And the seams the engine composes the subsystems through, each a trait
 //! with the types it exchanges (docs/ARCHITECTURE.md lists who implements
@@ -33,6 +34,7 @@
 pub mod check;
 pub mod consts;
 pub mod control;
+pub mod current;
 pub mod frame;
 pub mod hydro;
 pub mod lift;

@@ -165,6 +165,10 @@ pub struct LiftOutputs {
     pub drive: DriveOutput,
     /// The compensator in the load path, if any.
     pub compensator: Option<CompensatorOutputs>,
+    /// Wire tension at the crane tip, N, where it differs from the
+    /// tension at the payload (a wire with mass); `None` for a massless
+    /// wire.
+    pub top_tension_n: Option<f64>,
 }
 
 /// A wire-winch-payload system the engine integrates: its state, its
@@ -191,9 +195,50 @@ pub trait LiftModel {
     /// hangs at rest `hanging_length_m` below the tip in air.
     fn payout_for_hanging_length_m(&self, hanging_length_m: f64) -> f64;
 
-    /// The fastest linear mode at payout `payout_m`, rad/s (for the time
-    /// step check).
+    /// The fastest linear mode at payout `payout_m`, rad/s, that the time
+    /// step must resolve (RK4's accuracy: the engine asks `omega dt <=
+    /// 0.5`).
     fn fastest_mode_rad_s(&self, payout_m: f64) -> f64;
+
+    /// The fastest mode at payout `payout_m` that the model damps
+    /// critically, rad/s (a distributed wire's discretisation modes): the
+    /// time step must keep RK4 stable on it (`omega dt <= 2`), not resolve
+    /// it. Default 0: none.
+    fn damped_mode_rad_s(&self, payout_m: f64) -> f64 {
+        let _ = payout_m;
+        0.0
+    }
+
+    /// A discrete change of the state between two steps (a distributed
+    /// wire adds or removes a node at the top as the winch pays out or
+    /// hauls in), made by the engine after every step with the crane tip
+    /// then at `tip_position_m` (NED, m) moving at `tip_velocity_m_s`
+    /// (m/s). Default: none.
+    fn between_steps(
+        &self,
+        x: &mut Self::State,
+        tip_position_m: Vec3<Ned>,
+        tip_velocity_m_s: Vec3<Ned>,
+    ) {
+        let _ = (x, tip_position_m, tip_velocity_m_s);
+    }
+
+    /// The wire's tension profile at state `x`: for each segment from the
+    /// payload up, its tension (N) and the depth of its midpoint (m, NED
+    /// z), written into `out` as far as it reaches; returns how many were
+    /// written. Default: the single segment at the tension of
+    /// [`Self::outputs`].
+    fn tension_profile(&self, x: &Self::State, input: &LiftInput, out: &mut [[f64; 2]]) -> usize {
+        let Some(first) = out.first_mut() else {
+            return 0;
+        };
+        let p = self.payload_position_m(x);
+        *first = [
+            self.outputs(x, input).tension_n,
+            0.5 * (p.z() + input.tip_position_m.z()),
+        ];
+        1
+    }
 
     /// The payload hanging at rest below the tip at `tip_position_m` with
     /// payout `payout_m` under gravity and a static external force

@@ -459,6 +459,7 @@ impl CompensatedLift {
             swing: Default::default(),
             drive,
             compensator: Some(comp),
+            top_tension_n: None,
         };
         Eval { dx, out }
     }

@@ -19,6 +19,10 @@
 //!   compensator in the load path (gas spring, damping, friction, end
 //!   stops, active cylinder) and the lift with it.
 //! * [`slack`]: slack detection and the snap load on re-tensioning.
+//! * [`line`]: the distributed (lumped-mass) wire for deep water: nodes
+//!   with mass, buoyancy, drag and added mass in a current, segments that
+//!   never push, payout through nodes added and removed at the top, and
+//!   the linearised axial and pendulum modes.
 //!
 //! Frame: NED (x north, y east, z down). Signs: payout and payout rate
 //! positive paying out; motor force positive paying out.
@@ -28,6 +32,7 @@ pub mod compensator;
 pub mod config;
 pub mod error;
 pub mod lift;
+pub mod line;
 pub mod payload;
 pub mod slack;
 pub mod winch;
@@ -41,6 +46,7 @@ pub use lift::{
     LIFT_STATES, LiftDynamics, LiftEnergy, LiftInput, LiftInputs, LiftOutputs, LiftState,
     LiftStateParts, LiftSystem, LinearModes,
 };
+pub use line::{LineLift, LineModes, LineSpec, LineState, ModeInput};
 pub use payload::{PayloadSpec, SwingAngles, swing_angles};
 pub use slack::{SlackMonitor, SnapEvent};
 pub use winch::{

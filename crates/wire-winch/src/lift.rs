@@ -365,6 +365,7 @@ impl LiftSystem {
             swing: SwingAngles::default(), // filled by `outputs` only
             drive,
             compensator: None,
+            top_tension_n: None,
         };
         (dx, out)
     }

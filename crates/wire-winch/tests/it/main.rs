@@ -5,5 +5,6 @@ mod common;
 mod compensator;
 mod composition;
 mod energy;
+mod line;
 mod slack_drive;
 mod wire_and_modes;
