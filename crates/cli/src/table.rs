@@ -146,6 +146,7 @@ mod tests {
             slack_threshold_n: 0.0,
             residual_window: ResidualWindow::WholeRun,
             compensator_stroke_m: None,
+            seabed: None,
         };
         let samples = [
             Sample {

@@ -122,6 +122,9 @@ pub fn engine_setup(s: &Scenario) -> Result<(EngineSetup<Stock>, MetricsConfig),
             s.payload.initial_swing_y_deg.to_radians(),
         ],
         running_wheel: s.control.running_wheel.map(RailWheel::new).transpose()?,
+        current: None,
+        seabed: None,
+        set_down: None,
     };
     Ok((setup, metrics_config(s)))
 }
@@ -134,5 +137,6 @@ pub fn metrics_config(s: &Scenario) -> MetricsConfig {
         slack_threshold_n: 0.0,
         residual_window: ResidualWindow::for_mode(s.control.mode),
         compensator_stroke_m: s.compensator.map(|c| c.stroke_m),
+        seabed: None,
     }
 }

@@ -187,6 +187,7 @@ impl Scenario {
             "operation",
             self.payload.height_m(),
             self.second_vessel.is_some(),
+            None,
         )
     }
 }

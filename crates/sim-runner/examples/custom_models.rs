@@ -149,7 +149,7 @@ fn lowering(gain: f64, duration_s: f64) -> Result<(f64, f64, u64), Box<dyn std::
         hanging_at_surface_m,
         g,
     )?;
-    let plan = OperationConfig::default().plan("operation", payload.height_m(), false)?;
+    let plan = OperationConfig::default().plan("operation", payload.height_m(), false, None)?;
     let setup: EngineSetup<Custom> = EngineSetup {
         dt_s,
         duration_s,
@@ -177,6 +177,9 @@ fn lowering(gain: f64, duration_s: f64) -> Result<(f64, f64, u64), Box<dyn std::
         velocity_feedforward: true,
         initial_swing_rad: [0.0, 0.0],
         running_wheel: None,
+        current: None,
+        seabed: None,
+        set_down: None,
     };
     let metrics = MetricsConfig {
         payload_height_m: payload.height_m(),
@@ -184,6 +187,7 @@ fn lowering(gain: f64, duration_s: f64) -> Result<(f64, f64, u64), Box<dyn std::
         slack_threshold_n: 0.0,
         residual_window: ResidualWindow::WholeRun,
         compensator_stroke_m: None,
+        seabed: None,
     };
     let out = Engine::new(setup, metrics)?.run(&mut |_| {})?;
     let m = &out.metrics;

@@ -10,6 +10,9 @@
 //! * [`recorder`]: the decimating sample buffer.
 //! * [`metrics`]: the summary metrics from the samples.
 //! * [`compensator_metrics`]: those of a compensator in the load path.
+//! * [`seabed`]: `[seabed]`, the flat seabed and the payload's contact.
+//! * [`seabed_metrics`]: the landing's metrics (speed at contact,
+//!   re-contacts, heave in the hold before landing, dynamic amplification).
 //! * [`error`]: the crate's error enum, wrapping every subsystem crate's
 //!   error with `#[from]`.
 
@@ -21,6 +24,8 @@ pub mod operation;
 pub mod recorder;
 pub mod reference;
 pub mod sample;
+pub mod seabed;
+pub mod seabed_metrics;
 pub mod simulation;
 
 pub use engine::{Engine, RunOutput};

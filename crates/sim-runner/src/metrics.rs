@@ -33,7 +33,9 @@
 //! * winch maxima are of absolute values; `max_winch_power_w` is max |P|;
 //! * a **saturation event** is an entry into `winch_saturated`;
 //! * the compensator's, with one in the load path:
-//!   [`crate::compensator_metrics`];
+//!   [`crate::compensator_metrics`]; the landing's, with a seabed:
+//!   [`crate::seabed_metrics`] (the first seabed contact ends the tension
+//!   statistics as a deck contact does);
 //! * `landing_relative_velocity_m_s`: the payload's downward speed relative
 //!   to the landing point at first contact (`payload_to_deck_m` crossing
 //!   0), interpolated linearly between the bracketing samples; positive =
@@ -43,6 +45,7 @@ use serde::Serialize;
 
 use crate::compensator_metrics::{CompensatorAccumulator, CompensatorMetrics};
 use crate::sample::Sample;
+use crate::seabed_metrics::{SeabedAccumulator, SeabedMetrics, SeabedMetricsConfig};
 use control::Mode as ControlMode;
 
 /// Over which samples `payload_residual_rms_m` is taken.
@@ -89,6 +92,8 @@ pub struct MetricsConfig {
     pub residual_window: ResidualWindow,
     /// Stroke of the compensator in the load path, m (`None` without one).
     pub compensator_stroke_m: Option<f64>,
+    /// The landing on a seabed (`None` without one).
+    pub seabed: Option<SeabedMetricsConfig>,
 }
 
 /// Every metric of `summary.json` that comes from the samples.
@@ -138,6 +143,9 @@ pub struct Metrics {
     /// The compensator's metrics (absent without one).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub compensator: Option<CompensatorMetrics>,
+    /// The landing's metrics (absent without a seabed).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub seabed: Option<SeabedMetrics>,
 }
 
 /// Welford running mean and variance.
@@ -193,6 +201,7 @@ pub struct MetricsAccumulator {
     landing_v: Option<f64>,
     prev: Option<Sample>,
     compensator: Option<CompensatorAccumulator>,
+    seabed: Option<SeabedAccumulator>,
 }
 
 impl MetricsAccumulator {
@@ -223,6 +232,9 @@ impl MetricsAccumulator {
             landing_v: None,
             prev: None,
             compensator: cfg.compensator_stroke_m.map(CompensatorAccumulator::new),
+            seabed: cfg
+                .seabed
+                .map(|c| SeabedAccumulator::new(c, cfg.payload_height_m)),
         }
     }
 
@@ -251,6 +263,11 @@ impl MetricsAccumulator {
                 _ => rel_up(s),
             };
             self.landing_v = Some(-v_up);
+            self.end_snap();
+        }
+        if !self.landed && s.payload_to_seabed_m <= 0.0 {
+            // On the seabed: the set-down unloads the wire on purpose.
+            self.landed = true;
             self.end_snap();
         }
         if !self.landed {
@@ -302,6 +319,9 @@ impl MetricsAccumulator {
         if let Some(c) = &mut self.compensator {
             c.push(s);
         }
+        if let Some(b) = &mut self.seabed {
+            b.push(s);
+        }
         self.prev = Some(*s);
     }
 
@@ -337,6 +357,7 @@ impl MetricsAccumulator {
                 .compensator
                 .as_ref()
                 .and_then(CompensatorAccumulator::finish),
+            seabed: me.seabed.as_ref().map(SeabedAccumulator::finish),
         }
     }
 }
@@ -383,6 +404,7 @@ mod tests {
             slack_threshold_n: 0.0,
             residual_window: ResidualWindow::WholeRun,
             compensator_stroke_m: None,
+            seabed: None,
         }
     }
 

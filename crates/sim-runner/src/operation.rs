@@ -49,6 +49,8 @@ impl Default for OperationConfig {
             speed_m_s: None,
             to_depth_m: None,
             margin_m: None,
+            tension_fraction: None,
+            overrun_m: None,
         };
         Self {
             initial_clearance_m: 5.0,
@@ -102,6 +104,11 @@ pub enum PhaseKind {
     /// Approach the second vessel's landing point at `speed_m_s` relative
     /// to it (last phase; needs `[second_vessel]`).
     Land,
+    /// Lower at `speed_m_s` onto the seabed and on, paying out until the
+    /// wire's tension at the payload is `tension_fraction` of the
+    /// payload's submerged weight, then hold (last phase; needs
+    /// `[seabed]`).
+    SetDown,
 }
 
 impl PhaseKind {
@@ -112,6 +119,7 @@ impl PhaseKind {
             Self::Lower => "lower",
             Self::Splash => "splash",
             Self::Land => "land",
+            Self::SetDown => "set-down",
         }
     }
 }
@@ -137,10 +145,26 @@ pub struct PhaseConfig {
     /// [0, 100]. Default 1 ([`DEFAULT_SPLASH_MARGIN_M`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub margin_m: Option<f64>,
+    /// `set-down`: the wire's tension at the payload, as a fraction of
+    /// the payload's submerged weight, at which the set-down stops paying
+    /// out, in (0, 1). Default 0.1 ([`DEFAULT_SET_DOWN_TENSION_FRACTION`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tension_fraction: Option<f64>,
+    /// `set-down`: how far below the seabed the reference goes at most
+    /// (the wire's stretch and the soil's give are taken up on the way),
+    /// m, in (0, 100]. Default 10 ([`DEFAULT_SET_DOWN_OVERRUN_M`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub overrun_m: Option<f64>,
 }
 
 /// Default `margin_m` of a `splash` phase, m.
 pub const DEFAULT_SPLASH_MARGIN_M: f64 = 1.0;
+
+/// Default `tension_fraction` of a `set-down` phase.
+pub const DEFAULT_SET_DOWN_TENSION_FRACTION: f64 = 0.1;
+
+/// Default `overrun_m` of a `set-down` phase, m.
+pub const DEFAULT_SET_DOWN_OVERRUN_M: f64 = 10.0;
 
 /// The operator's plan, checked: what [`ReferencePath`] compiles.
 #[derive(Debug, Clone, PartialEq)]
@@ -188,18 +212,50 @@ pub enum Phase {
         /// Approach speed relative to the deck, m/s.
         speed_m_s: f64,
     },
+    /// Lower onto the seabed at a constant speed until the wire's tension
+    /// at the payload falls to `tension_fraction` of the payload's
+    /// submerged weight (the engine then holds the reference), at most to
+    /// `overrun_m` below the seabed (last phase).
+    SetDown {
+        /// Lowering speed, m/s.
+        speed_m_s: f64,
+        /// Tension at the payload over its submerged weight at which the
+        /// set-down stops.
+        tension_fraction: f64,
+        /// Depth of the seabed, m (positive down).
+        seabed_depth_m: f64,
+        /// How far below the seabed the reference goes at most, m.
+        overrun_m: f64,
+    },
+}
+
+impl Phase {
+    /// The depth of the payload's lowest point the reference ends at, m
+    /// (positive down), for a phase that lowers to a depth.
+    pub fn target_depth_m(&self) -> Option<f64> {
+        match *self {
+            Self::Lower { to_depth_m, .. } => Some(to_depth_m),
+            Self::SetDown {
+                seabed_depth_m,
+                overrun_m,
+                ..
+            } => Some(seabed_depth_m + overrun_m),
+            _ => None,
+        }
+    }
 }
 
 impl OperationConfig {
     /// Checks the section and gives the typed plan. `at` is the section's
     /// TOML path; `payload_height_m` is the payload's vertical extent (the
     /// splash zone's depth); `has_deck` whether there is a second vessel to
-    /// land on.
+    /// land on; `seabed_depth_m` the depth of a seabed to set down on, m.
     pub fn plan(
         &self,
         at: &str,
         payload_height_m: f64,
         has_deck: bool,
+        seabed_depth_m: Option<f64>,
     ) -> Result<Operation, InvalidParameter> {
         let f = |name| field(at, name);
         let initial_clearance_m =
@@ -219,12 +275,33 @@ impl OperationConfig {
         let mut phases = Vec::with_capacity(n);
         for (i, p) in self.phases.iter().enumerate() {
             let at_phase = format!("{}[{i}]", f("phases"));
-            let phase = p.typed(&at_phase, i + 1 == n, depth_m, payload_height_m, has_deck)?;
+            let context = PhaseContext {
+                last: i + 1 == n,
+                depth_m,
+                payload_height_m,
+                has_deck,
+                seabed_depth_m,
+            };
+            let phase = p.typed(&at_phase, &context)?;
             depth_m = match phase {
-                Phase::Lower { to_depth_m, .. } => to_depth_m,
+                Phase::Lower { .. } | Phase::SetDown { .. } => {
+                    phase.target_depth_m().unwrap_or(depth_m)
+                }
                 Phase::Splash { margin_m, .. } => payload_height_m + margin_m,
                 Phase::Hold { .. } | Phase::Land { .. } => depth_m,
             };
+            if let (Some(seabed), Phase::Lower { to_depth_m, .. }) = (seabed_depth_m, phase)
+                && to_depth_m >= seabed
+            {
+                return Err(InvalidParameter::new(
+                    field(&at_phase, "to_depth_m"),
+                    fmt_number(to_depth_m),
+                    format!(
+                        "must be above the seabed ({} m deep, sea.depth_m); land with kind = \"set-down\"",
+                        fmt_number(seabed)
+                    ),
+                ));
+            }
             phases.push(phase);
         }
         let op = Operation {
@@ -249,17 +326,30 @@ impl OperationConfig {
     }
 }
 
+/// What a phase is checked against.
+struct PhaseContext {
+    /// Whether it is the plan's last phase.
+    last: bool,
+    /// Depth of the payload's lowest point at its start, m.
+    depth_m: f64,
+    /// The payload's vertical extent, m.
+    payload_height_m: f64,
+    /// Whether there is a second vessel to land on.
+    has_deck: bool,
+    /// Depth of the seabed, m.
+    seabed_depth_m: Option<f64>,
+}
+
 impl PhaseConfig {
-    /// The typed phase; `last` whether it is the plan's last phase,
-    /// `depth_m` the depth of the payload's lowest point at its start.
-    fn typed(
-        &self,
-        at: &str,
-        last: bool,
-        depth_m: f64,
-        payload_height_m: f64,
-        has_deck: bool,
-    ) -> Result<Phase, InvalidParameter> {
+    /// The typed phase at `at` in context `c`.
+    fn typed(&self, at: &str, c: &PhaseContext) -> Result<Phase, InvalidParameter> {
+        let PhaseContext {
+            last,
+            depth_m,
+            payload_height_m,
+            has_deck,
+            seabed_depth_m,
+        } = *c;
         let f = |name| field(at, name);
         let why = format!("by kind = \"{}\"", self.kind.name());
         let k = self.kind;
@@ -271,6 +361,10 @@ impl PhaseConfig {
         }
         if k != PhaseKind::Splash {
             unused(&f("margin_m"), &self.margin_m, &why)?;
+        }
+        if k != PhaseKind::SetDown {
+            unused(&f("tension_fraction"), &self.tension_fraction, &why)?;
+            unused(&f("overrun_m"), &self.overrun_m, &why)?;
         }
         if k == PhaseKind::Hold {
             unused(&f("speed_m_s"), &self.speed_m_s, &why)?;
@@ -338,6 +432,52 @@ impl PhaseConfig {
                     speed_m_s: speed.require(&f("speed_m_s"), self.speed_m_s)?,
                 }
             }
+            PhaseKind::SetDown => {
+                let Some(seabed_depth_m) = seabed_depth_m else {
+                    return Err(InvalidParameter::new(
+                        f("kind"),
+                        "\"set-down\"",
+                        "needs a [seabed] section (and sea.depth_m) to set down on",
+                    ));
+                };
+                if !last {
+                    return Err(InvalidParameter::new(
+                        f("kind"),
+                        "\"set-down\"",
+                        "must be the last phase",
+                    ));
+                }
+                if depth_m >= seabed_depth_m {
+                    return Err(InvalidParameter::new(
+                        f("kind"),
+                        "\"set-down\"",
+                        format!(
+                            "the payload is already at the seabed here (lowest point {} m deep, the seabed {} m)",
+                            fmt_number(depth_m),
+                            fmt_number(seabed_depth_m)
+                        ),
+                    ));
+                }
+                let fraction = self
+                    .tension_fraction
+                    .unwrap_or(DEFAULT_SET_DOWN_TENSION_FRACTION);
+                if !(fraction > 0.0 && fraction < 1.0) {
+                    return Err(InvalidParameter::new(
+                        f("tension_fraction"),
+                        fmt_number(fraction),
+                        "must be a number in (0, 1): the share of the submerged weight left on the wire",
+                    ));
+                }
+                Phase::SetDown {
+                    speed_m_s: speed.require(&f("speed_m_s"), self.speed_m_s)?,
+                    tension_fraction: fraction,
+                    seabed_depth_m,
+                    overrun_m: Range::Pos(100.0).check(
+                        &f("overrun_m"),
+                        self.overrun_m.unwrap_or(DEFAULT_SET_DOWN_OVERRUN_M),
+                    )?,
+                }
+            }
         })
     }
 }
@@ -352,6 +492,8 @@ impl Operation {
             speed_m_s: None,
             to_depth_m: None,
             margin_m: None,
+            tension_fraction: None,
+            overrun_m: None,
         };
         OperationConfig {
             initial_clearance_m: self.initial_clearance_m,
@@ -385,6 +527,17 @@ impl Operation {
                         speed_m_s: Some(speed_m_s),
                         ..phase(PhaseKind::Land)
                     },
+                    Phase::SetDown {
+                        speed_m_s,
+                        tension_fraction,
+                        overrun_m,
+                        ..
+                    } => PhaseConfig {
+                        speed_m_s: Some(speed_m_s),
+                        tension_fraction: Some(tension_fraction),
+                        overrun_m: Some(overrun_m),
+                        ..phase(PhaseKind::SetDown)
+                    },
                 })
                 .collect(),
         }
@@ -398,7 +551,7 @@ mod tests {
     #[test]
     fn the_default_plan_is_the_thesis_lowering() {
         let op = OperationConfig::default()
-            .plan("operation", 2.5, false)
+            .plan("operation", 2.5, false, None)
             .unwrap();
         assert_eq!(
             op.phases,
@@ -421,17 +574,55 @@ mod tests {
     fn phase_rules_name_the_entry() {
         let mut c = OperationConfig::default();
         c.phases[2].to_depth_m = Some(1.0);
-        let e = c.plan("operation", 2.5, false).unwrap_err();
+        let e = c.plan("operation", 2.5, false, None).unwrap_err();
         assert_eq!(e.name, "operation.phases[2].to_depth_m");
         assert!(e.allowed.contains("deeper"), "{e}");
         let mut c = OperationConfig::default();
         c.phases[0].speed_m_s = Some(1.0);
-        let e = c.plan("operation", 2.5, false).unwrap_err();
+        let e = c.plan("operation", 2.5, false, None).unwrap_err();
         assert!(e.allowed.contains("not used by kind = \"hold\""), "{e}");
         let mut c = OperationConfig::default();
         c.phases[2].kind = PhaseKind::Land;
         c.phases[2].to_depth_m = None;
-        let e = c.plan("operation", 2.5, false).unwrap_err();
+        let e = c.plan("operation", 2.5, false, None).unwrap_err();
         assert!(e.allowed.contains("[second_vessel]"), "{e}");
+    }
+
+    #[test]
+    fn a_set_down_needs_a_seabed_below_and_comes_last() {
+        let mut c = OperationConfig::default();
+        c.phases[2].to_depth_m = Some(100.0);
+        c.phases.push(PhaseConfig {
+            kind: PhaseKind::SetDown,
+            speed_m_s: Some(0.3),
+            duration_s: None,
+            to_depth_m: None,
+            margin_m: None,
+            tension_fraction: None,
+            overrun_m: None,
+        });
+        let e = c.plan("operation", 2.5, false, None).unwrap_err();
+        assert!(e.allowed.contains("[seabed]"), "{e}");
+        let op = c.plan("operation", 2.5, false, Some(150.0)).unwrap();
+        assert_eq!(
+            op.phases[3],
+            Phase::SetDown {
+                speed_m_s: 0.3,
+                tension_fraction: DEFAULT_SET_DOWN_TENSION_FRACTION,
+                seabed_depth_m: 150.0,
+                overrun_m: DEFAULT_SET_DOWN_OVERRUN_M,
+            }
+        );
+        assert_eq!(op.phases[3].target_depth_m(), Some(160.0));
+        let e = c.plan("operation", 2.5, false, Some(90.0)).unwrap_err();
+        assert_eq!(e.name, "operation.phases[2].to_depth_m");
+        assert!(e.allowed.contains("seabed"), "{e}");
+        c.phases[3].tension_fraction = Some(1.0);
+        let e = c.plan("operation", 2.5, false, Some(150.0)).unwrap_err();
+        assert_eq!(e.name, "operation.phases[3].tension_fraction");
+        c.phases[3].tension_fraction = None;
+        c.phases[0].overrun_m = Some(1.0);
+        let e = c.plan("operation", 2.5, false, Some(150.0)).unwrap_err();
+        assert!(e.allowed.contains("not used by kind = \"hold\""), "{e}");
     }
 }

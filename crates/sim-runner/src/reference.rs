@@ -141,6 +141,10 @@ fn straight_lines(
                 (clearance + payload_height_m + margin_m) / speed_m_s,
                 -speed_m_s,
             ),
+            Phase::SetDown { speed_m_s, .. } => {
+                let to = p.target_depth_m().unwrap_or(-clearance);
+                ((clearance + to) / speed_m_s, -speed_m_s)
+            }
             Phase::Land { speed_m_s } => {
                 landing = Some((i, speed_m_s));
                 break;

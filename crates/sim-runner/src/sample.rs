@@ -72,12 +72,21 @@ pub struct Sample {
     /// Power of a hybrid's active cylinder, W, positive delivered to the
     /// load (`NaN` without an active cylinder).
     pub compensator_active_power_w: f64,
+    /// From the payload's lowest point down to the seabed, m (negative:
+    /// pressed into the soil; `NaN` without a seabed).
+    pub payload_to_seabed_m: f64,
+    /// The seabed's vertical force on the payload, N, up (`NaN` without a
+    /// seabed).
+    pub seabed_force_up_n: f64,
+    /// Wire tension at the crane tip, N (`NaN` for the massless wire,
+    /// whose tension is the same along it).
+    pub wire_top_tension_n: f64,
 }
 
 /// The columns of parts a run may not have (a second vessel, a
-/// compensator): `NaN` without the part, and left out of `timeseries.csv`
-/// when `NaN` throughout.
-pub const OPTIONAL_COLUMNS: [&str; 7] = [
+/// compensator, a seabed, a wire with mass): `NaN` without the part, and
+/// left out of `timeseries.csv` when `NaN` throughout.
+pub const OPTIONAL_COLUMNS: [&str; 10] = [
     "payload_to_deck_m",
     "deck_vz_up_m_s",
     "compensator_stroke_m",
@@ -85,6 +94,9 @@ pub const OPTIONAL_COLUMNS: [&str; 7] = [
     "compensator_force_n",
     "compensator_dissipated_power_w",
     "compensator_active_power_w",
+    "payload_to_seabed_m",
+    "seabed_force_up_n",
+    "wire_top_tension_n",
 ];
 
 impl Sample {
@@ -137,6 +149,9 @@ impl Default for Sample {
             compensator_force_n: f64::NAN,
             compensator_dissipated_power_w: f64::NAN,
             compensator_active_power_w: f64::NAN,
+            payload_to_seabed_m: f64::NAN,
+            seabed_force_up_n: f64::NAN,
+            wire_top_tension_n: f64::NAN,
         }
     }
 }

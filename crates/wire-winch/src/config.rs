@@ -1,15 +1,17 @@
 //! `[wire]` and `[winch]`: the hoisting wire and the winch of a scenario,
 //! as the file writes them, and the [`LiftSystem`] they make with the
-//! payload's mass. Every field has a default: the thesis's wire and winch
-//! (thesis 5.3, `liftsim_core::thesis`).
+//! payload's mass, or the distributed [`LineLift`] of a wire with more
+//! than one segment. Every field has a default: the thesis's wire and
+//! winch (thesis 5.3, `liftsim_core::thesis`).
 
 use liftsim_core::check::{Range, field, fmt_number};
 use liftsim_core::{InvalidParameter, thesis};
 use serde::{Deserialize, Serialize};
 
+use crate::line::spec::HIGHEST_MODE_DAMPING_RATIO;
 use crate::{
-    DriveLimits, DrumSpec, Error, LiftSystem, PayloadSpec, SpeedLoop, WinchSpec, WireDamping,
-    WireSpec,
+    DriveLimits, DrumSpec, Error, LiftSystem, LineLift, LineSpec, PayloadSpec, SpeedLoop,
+    WinchSpec, WireDamping, WireSpec,
 };
 
 /// Wire length the drum holds, m (not a limit any bundled lift reaches).
@@ -17,6 +19,22 @@ const DRUM_CAPACITY_M: f64 = 1.0e6;
 
 /// Smallest payout the drive allows beyond the deck wire, m.
 const MIN_PAYOUT_BEYOND_DECK_M: f64 = 1.0;
+
+/// Segment length of a wire with mass whose segment count is not given, m
+/// (1500 m of wire in 30 segments).
+pub const DEFAULT_SEGMENT_LENGTH_M: f64 = 50.0;
+
+/// Fewest segments of a wire with mass whose segment count is not given.
+pub const MIN_DEFAULT_SEGMENTS: u32 = 4;
+
+/// Most segments of a wire.
+pub const MAX_SEGMENTS: u32 = 1000;
+
+/// Room for nodes beyond those of the longest planned wire, as a share of
+/// them (heave compensation and a set-down pay out past the plan's
+/// deepest point), and at least this many.
+const EXTRA_NODE_SHARE: f64 = 0.1;
+const EXTRA_NODES: usize = 4;
 
 /// `[wire]` as written.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -41,6 +59,27 @@ pub struct WireConfig {
     /// (default): `mbl_n`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub swl_n: Option<f64>,
+    /// Mass per unit length in air, kg/m, in [0, 1000]. Default 0: the
+    /// thesis's massless wire (thesis 3.5.1), one segment.
+    pub mass_per_length_kg_m: f64,
+    /// Segments of the hanging wire at the plan's deepest point, in [1,
+    /// 1000]; more than one needs `mass_per_length_kg_m > 0` (crate
+    /// wire-winch's `line`: nodes are added and removed at the top as the
+    /// winch pays out, each segment of the same length). `None`
+    /// (default): 1 for a massless wire, else one per
+    /// [`DEFAULT_SEGMENT_LENGTH_M`] and at least [`MIN_DEFAULT_SEGMENTS`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub segments: Option<u32>,
+    /// Normal (cross-flow) drag coefficient of a wire with more than one
+    /// segment, on its diameter, in [0, 5]. Default 1.2 (a stranded wire
+    /// rope; DNV-RP-C205 gives 1.0-1.5 by roughness and Reynolds number).
+    pub drag_coefficient_normal: f64,
+    /// Tangential (skin-friction) drag coefficient, on the circumference
+    /// `pi d`, in [0, 1]. Default 0.008 (OrcaFlex's for wire rope).
+    pub drag_coefficient_tangential: f64,
+    /// Normal added-mass coefficient, on `pi d^2 / 4`, in [0, 5]. Default
+    /// 1 (a circular cylinder, DNV-RP-H103 Table A-1).
+    pub added_mass_coefficient_normal: f64,
 }
 
 impl Default for WireConfig {
@@ -52,6 +91,11 @@ impl Default for WireConfig {
             damping_ratio: 0.02,
             mbl_n: None,
             swl_n: None,
+            mass_per_length_kg_m: 0.0,
+            segments: None,
+            drag_coefficient_normal: 1.2,
+            drag_coefficient_tangential: 0.008,
+            added_mass_coefficient_normal: 1.0,
         }
     }
 }
@@ -120,7 +164,77 @@ impl WireConfig {
         Range::Pos(0.5).check(&f("diameter_m"), self.diameter_m)?;
         Range::Pos(1e4).check(&f("length_at_surface_m"), self.length_at_surface_m)?;
         Range::NonNeg(1.0).check(&f("damping_ratio"), self.damping_ratio)?;
+        Range::NonNeg(1000.0).check(&f("mass_per_length_kg_m"), self.mass_per_length_kg_m)?;
+        Range::NonNeg(5.0).check(&f("drag_coefficient_normal"), self.drag_coefficient_normal)?;
+        Range::NonNeg(1.0).check(
+            &f("drag_coefficient_tangential"),
+            self.drag_coefficient_tangential,
+        )?;
+        Range::NonNeg(5.0).check(
+            &f("added_mass_coefficient_normal"),
+            self.added_mass_coefficient_normal,
+        )?;
+        if let Some(n) = self.segments {
+            if !(1..=MAX_SEGMENTS).contains(&n) {
+                return Err(InvalidParameter::new(
+                    f("segments"),
+                    n,
+                    format!("must be an integer in [1, {MAX_SEGMENTS}]"),
+                ));
+            }
+            if n > 1 && self.mass_per_length_kg_m <= 0.0 {
+                return Err(InvalidParameter::new(
+                    f("segments"),
+                    n,
+                    format!(
+                        "more than one segment needs {} > 0 (the nodes carry the wire's mass)",
+                        f("mass_per_length_kg_m")
+                    ),
+                ));
+            }
+        }
         Ok(())
+    }
+
+    /// The segment count for a wire whose longest hanging part is
+    /// `longest_hanging_m` (m): [`Self::segments`] or its default.
+    pub fn segments_for(&self, longest_hanging_m: f64) -> u32 {
+        match self.segments {
+            Some(n) => n,
+            None if self.mass_per_length_kg_m <= 0.0 => 1,
+            None => {
+                let n = (longest_hanging_m / DEFAULT_SEGMENT_LENGTH_M).ceil();
+                if n.is_finite() {
+                    (n as u32).clamp(MIN_DEFAULT_SEGMENTS, MAX_SEGMENTS)
+                } else {
+                    MIN_DEFAULT_SEGMENTS
+                }
+            }
+        }
+    }
+
+    /// The distribution of a wire whose longest hanging part is
+    /// `longest_hanging_m` (m) in water of density `water_density_kg_m3`:
+    /// one segment (the massless wire) or [`Self::segments_for`] segments
+    /// of equal length, with room for more nodes than the longest wire
+    /// needs.
+    pub fn line_spec(&self, longest_hanging_m: f64, water_density_kg_m3: f64) -> LineSpec {
+        let n = self.segments_for(longest_hanging_m);
+        if n <= 1 {
+            return LineSpec::one_segment(water_density_kg_m3);
+        }
+        let nodes = n as usize - 1;
+        LineSpec {
+            mass_per_length_kg_m: self.mass_per_length_kg_m,
+            hydro_diameter_m: self.diameter_m,
+            drag_coefficient_normal: self.drag_coefficient_normal,
+            drag_coefficient_tangential: self.drag_coefficient_tangential,
+            added_mass_coefficient_normal: self.added_mass_coefficient_normal,
+            segment_length_m: longest_hanging_m / f64::from(n),
+            max_nodes: nodes + EXTRA_NODES.max((EXTRA_NODE_SHARE * nodes as f64).ceil() as usize),
+            water_density_kg_m3,
+            highest_mode_damping_ratio: HIGHEST_MODE_DAMPING_RATIO,
+        }
     }
 
     /// Metallic cross-section `pi d^2 / 4`, m^2.
@@ -232,6 +346,19 @@ pub fn lift_system(
     .with_gravity(gravity_m_s2)
 }
 
+/// The distributed wire of a lift ([`lift_system`]'s wire, winch and
+/// payload) whose longest hanging wire is `longest_hanging_m` (m), in
+/// water of density `water_density_kg_m3` (the current is added with
+/// [`LineLift::with_current`]).
+pub fn line_lift(
+    lift: LiftSystem,
+    wire: &WireConfig,
+    longest_hanging_m: f64,
+    water_density_kg_m3: f64,
+) -> Result<LineLift, Error> {
+    LineLift::new(lift, wire.line_spec(longest_hanging_m, water_density_kg_m3))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -246,6 +373,43 @@ mod tests {
             WinchConfig::default().drive_limits(),
             DriveLimits::unlimited()
         );
+    }
+
+    #[test]
+    fn the_segment_count_follows_the_wire() {
+        let w = WireConfig::default();
+        assert_eq!(w.segments_for(1500.0), 1);
+        assert!(!w.line_spec(1500.0, 1025.0).is_distributed());
+        let heavy = WireConfig {
+            mass_per_length_kg_m: 40.0,
+            ..w
+        };
+        assert_eq!(heavy.segments_for(1500.0), 30);
+        assert_eq!(heavy.segments_for(20.0), MIN_DEFAULT_SEGMENTS);
+        let spec = heavy.line_spec(1500.0, 1025.0);
+        assert_eq!(spec.segment_length_m, 50.0);
+        assert!(spec.max_nodes >= 29 + 4);
+        let e = WireConfig {
+            segments: Some(10),
+            ..w
+        }
+        .validate("wire")
+        .unwrap_err();
+        assert_eq!(e.name, "wire.segments");
+        assert!(e.allowed.contains("wire.mass_per_length_kg_m"), "{e}");
+        let e = WireConfig {
+            segments: Some(0),
+            ..heavy
+        }
+        .validate("wire")
+        .unwrap_err();
+        assert!(e.allowed.contains("[1, 1000]"), "{e}");
+    }
+
+    #[test]
+    fn unknown_wire_keys_are_refused() {
+        let e = toml::from_str::<WireConfig>("mass_per_length = 3.0").unwrap_err();
+        assert!(e.to_string().contains("unknown field"), "{e}");
     }
 
     #[test]

@@ -40,7 +40,7 @@ pub mod wire;
 
 pub use compensated::{COMPENSATED_STATES, CompensatedLift, CompensatedState};
 pub use compensator::{CompensatorConfig, CompensatorMount, GasSpring};
-pub use config::{WinchConfig, WireConfig, lift_system};
+pub use config::{WinchConfig, WireConfig, lift_system, line_lift};
 pub use error::Error;
 pub use lift::{
     LIFT_STATES, LiftDynamics, LiftEnergy, LiftInput, LiftInputs, LiftOutputs, LiftState,

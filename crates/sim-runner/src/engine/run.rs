@@ -60,6 +60,9 @@ pub struct RunOutput<R = ControlReport> {
     /// Largest offset of the passive running wheel from the nominal tip,
     /// m (`None` without a wheel).
     pub wheel_peak_offset_m: Option<f64>,
+    /// When a set-down stopped paying out, s (`None` without a set-down,
+    /// or when the wire never slackened to its tension).
+    pub set_down_s: Option<f64>,
 }
 
 /// The lift state of models `M`.
@@ -85,6 +88,9 @@ pub struct Engine<M: Models> {
     velocity_feedforward: bool,
     initial_swing_rad: [f64; 2],
     wheel: Option<control::running_wheel::RailWheel>,
+    current: Option<liftsim_core::current::CurrentProfile>,
+    seabed: Option<crate::seabed::Seabed>,
+    set_down: Option<super::setup::SetDown>,
 }
 
 impl<M: Models> Engine<M> {
@@ -164,6 +170,9 @@ impl<M: Models> Engine<M> {
             velocity_feedforward: setup.velocity_feedforward,
             initial_swing_rad: setup.initial_swing_rad,
             wheel: setup.running_wheel,
+            current: setup.current,
+            seabed: setup.seabed,
+            set_down: setup.set_down,
         };
         // Start at rest relative to the tip at t = 0, hanging in
         // equilibrium under it (in air: no hydrostatic force).
@@ -224,12 +233,19 @@ impl<M: Models> Engine<M> {
         self.n_steps
     }
 
-    /// The operator's reference at `t_s`: the plan's payout and rate.
-    fn operator(&self, t_s: f64) -> (OperatorReference, f64) {
-        let r = self.reference.at(t_s);
+    /// The operator's reference at `t_s`: the plan's payout and rate; held
+    /// from `stopped_s` on (a set-down that has slackened the wire).
+    fn operator(&self, t_s: f64, stopped_s: Option<f64>) -> (OperatorReference, f64) {
+        let (r, rate) = match stopped_s {
+            Some(ts) if t_s >= ts => (self.reference.at(ts), 0.0),
+            _ => {
+                let r = self.reference.at(t_s);
+                (r, r.rate_up_m_s)
+            }
+        };
         let op = OperatorReference {
             payout_m: self.payout0_m + (self.clearance0_m - r.clearance_m),
-            payout_rate_m_s: -r.rate_up_m_s,
+            payout_rate_m_s: -rate,
             clearance_m: Some(r.clearance_m),
         };
         (op, r.clearance_m)
@@ -350,6 +366,13 @@ impl<M: Models> Engine<M> {
                 Some(k) => bottom_up - (-k.position_m.z()),
                 None => f64::NAN,
             },
+            payload_to_seabed_m: eval.above_seabed_m,
+            seabed_force_up_n: if self.seabed.is_some() {
+                -eval.seabed_force_n.z()
+            } else {
+                f64::NAN
+            },
+            wire_top_tension_n: out.top_tension_n.unwrap_or(f64::NAN),
             deck_vz_up_m_s: match &now.deck {
                 Some(k) => -k.velocity_m_s.z(),
                 None => f64::NAN,
@@ -393,10 +416,14 @@ impl<M: Models> Engine<M> {
         let progress_every = (self.n_steps / 100).max(1);
         let mut x = self.state.clone();
         let mut rk4 = Rk4::new(&x);
+        // A set-down: whether the payload has touched the seabed, and when
+        // the operator stopped paying out.
+        let mut touched = false;
+        let mut stopped_s: Option<f64> = None;
         for n in 0..=self.n_steps {
             let t = n as f64 * dt;
             // 1. measure and control at t.
-            let (mut op, reference_m) = self.operator(t);
+            let (mut op, reference_m) = self.operator(t, stopped_s);
             if let Some(target) = self.extension_payout_m(reference_m, &x) {
                 // Paid out no faster than the plan's fastest speed.
                 let step =
@@ -409,6 +436,8 @@ impl<M: Models> Engine<M> {
                 lift: &self.lift,
                 hydro: &self.hydro,
                 deck: self.prescribed.deck().map(|d| d.contact),
+                current: self.current.as_ref(),
+                seabed: self.seabed,
                 dt_s: dt,
                 stages: [cur; 3],
                 winch,
@@ -521,6 +550,17 @@ impl<M: Models> Engine<M> {
             if !s.payload_z_up_m.is_finite() || !out.tension_n.is_finite() {
                 return Err(Error::Diverged { t_s: t });
             }
+            if let Some(sd) = &self.set_down
+                && stopped_s.is_none()
+            {
+                touched |= eval.above_seabed_m <= 0.0;
+                if touched
+                    && out.tension_n <= sd.tension_n
+                    && self.reference.at(t).phase == sd.phase
+                {
+                    stopped_s = Some(t);
+                }
+            }
             if n == self.n_steps {
                 break;
             }
@@ -537,6 +577,8 @@ impl<M: Models> Engine<M> {
                 dynamics.derivative(stage, xs, dx)
             });
             cur = end;
+            self.lift
+                .between_steps(&mut x, cur.tip.position_m, cur.tip.velocity_m_s);
 
             // 5. re-anchor the waves at the payload: every step by the
             //    incremental follower, or exactly every `anchor_every`.
@@ -571,6 +613,7 @@ impl<M: Models> Engine<M> {
             wall_seconds,
             steps: self.n_steps,
             wheel_peak_offset_m: self.wheel.as_ref().map(|w| w.peak_offset_m()),
+            set_down_s: stopped_s,
         })
     }
 }

@@ -7,6 +7,7 @@ use control::sensor::SensorSuite;
 use crane_kinematics::HeldCrane;
 use hydro::HydroModel;
 use liftsim_core::control::Controller;
+use liftsim_core::current::CurrentProfile;
 use liftsim_core::hydro::HydroForceModel;
 use liftsim_core::lift::LiftModel;
 use liftsim_core::motion::CraneModel;
@@ -18,6 +19,7 @@ use waves::WaveRealisation;
 use wire_winch::LiftSystem;
 
 use crate::reference::ReferencePath;
+use crate::seabed::Seabed;
 
 /// Default steps between moves of the wave anchor that follows the
 /// payload: 1 or 2 = incrementally ([`SeaModel::move_probe`]) every step or
@@ -28,6 +30,11 @@ pub const ANCHOR_INTERVAL_STEPS: u32 = 2;
 
 /// Default largest `omega dt` accepted for the fastest linear mode (RK4).
 pub const MAX_OMEGA_DT: f64 = 0.5;
+
+/// Largest `omega dt` accepted for the fastest critically damped mode
+/// ([`LiftModel::damped_mode_rad_s`]): RK4 is stable on the negative real
+/// axis to 2.78, and on the imaginary axis to 2.83.
+pub const MAX_DAMPED_OMEGA_DT: f64 = 2.0;
 
 /// The models an engine composes: one type per seam of `liftsim-core`.
 /// The engine is generic over it, so every call is statically dispatched.
@@ -162,6 +169,26 @@ pub struct EngineSetup<M: Models> {
     /// Passive running wheel at the crane tip, if any: its offset moves
     /// the tip along its rail (see [`control::running_wheel::RailWheel`]).
     pub running_wheel: Option<RailWheel>,
+    /// A steady current, added to the water's velocity at the payload
+    /// (the lift puts it on a distributed wire's nodes itself); `None`:
+    /// still water.
+    pub current: Option<CurrentProfile>,
+    /// The seabed the payload may land on, if any.
+    pub seabed: Option<Seabed>,
+    /// The set-down of the plan's last phase, if any: the engine stops
+    /// paying out when the wire's tension at the payload falls to it.
+    pub set_down: Option<SetDown>,
+}
+
+/// A set-down on the seabed ([`crate::operation::Phase::SetDown`]) as the
+/// engine runs it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SetDown {
+    /// Index of the set-down phase in the plan.
+    pub phase: usize,
+    /// Tension at the payload at or below which, once the payload has
+    /// touched the seabed, the operator stops paying out, N.
+    pub tension_n: f64,
 }
 
 impl<M: Models> EngineSetup<M> {
@@ -189,6 +216,9 @@ impl<M: Models> EngineSetup<M> {
             velocity_feedforward: self.velocity_feedforward,
             initial_swing_rad: self.initial_swing_rad,
             running_wheel: self.running_wheel,
+            current: self.current,
+            seabed: self.seabed,
+            set_down: self.set_down,
         }
     }
 
@@ -213,6 +243,9 @@ impl<M: Models> EngineSetup<M> {
             velocity_feedforward: self.velocity_feedforward,
             initial_swing_rad: self.initial_swing_rad,
             running_wheel: self.running_wheel,
+            current: self.current,
+            seabed: self.seabed,
+            set_down: self.set_down,
         }
     }
 
@@ -231,6 +264,18 @@ impl<M: Models> EngineSetup<M> {
                      must be <= {:.5} s (omega dt <= {})",
                     self.max_omega_dt / w,
                     self.max_omega_dt
+                ),
+            ));
+        }
+        let wd = self.lift.damped_mode_rad_s(min_payout_m);
+        if wd * self.dt_s > MAX_DAMPED_OMEGA_DT {
+            return Err(InvalidParameter::new(
+                "simulation.dt_s",
+                self.dt_s,
+                format!(
+                    "too large for the wire's discretisation ({wd:.1} rad/s, critically damped): \
+                     must be <= {:.5} s (omega dt <= {MAX_DAMPED_OMEGA_DT}); or fewer wire.segments",
+                    MAX_DAMPED_OMEGA_DT / wd
                 ),
             ));
         }

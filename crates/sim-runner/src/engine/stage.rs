@@ -14,8 +14,11 @@ use liftsim_core::lift::{LiftInput, LiftModel, LiftOutputs, WinchCommand};
 use liftsim_core::ode::Stage;
 use liftsim_core::{Ned, Vec3};
 
+use liftsim_core::current::CurrentProfile;
+
 use super::prescribed::Instant;
 use super::setup::{DeckContact, Models};
+use crate::seabed::Seabed;
 
 /// Deck contact force on the payload, N, NED (upwards = negative z), and
 /// the penetration, m (positive in contact).
@@ -42,6 +45,10 @@ pub struct StepDynamics<'a, M: Models> {
     pub hydro: &'a M::Hydro,
     /// Deck contact, if there is a deck.
     pub deck: Option<DeckContact>,
+    /// The current at the payload, if any.
+    pub current: Option<&'a CurrentProfile>,
+    /// The seabed, if any.
+    pub seabed: Option<Seabed>,
     /// Step, s.
     pub dt_s: f64,
     /// Prescribed inputs at the start, the midpoint and the end of the step.
@@ -79,6 +86,11 @@ pub struct StageEval {
     pub contact_n: Vec3<Ned>,
     /// Deck penetration, m (positive in contact; NaN without a deck).
     pub penetration_m: f64,
+    /// Seabed contact force, N, NED.
+    pub seabed_force_n: Vec3<Ned>,
+    /// From the payload's lowest point down to the seabed, m (negative in
+    /// contact; NaN without a seabed).
+    pub above_seabed_m: f64,
 }
 
 /// The index of `stage` in [`StepDynamics::stages`].
@@ -96,12 +108,24 @@ impl<M: Models> StepDynamics<'_, M> {
         let s = &self.stages[index(stage)];
         let center = self.lift.payload_position_m(x);
         let velocity = self.lift.payload_velocity_m_s(x);
+        let mut water = s.water;
+        if let Some(c) = self.current {
+            water.velocity_m_s += c.velocity_m_s(center.z());
+        }
         let hydro = self.hydro.evaluate(&HydroInput {
             center_m: center,
             velocity_m_s: velocity,
             surface: s.surface,
-            water: s.water,
+            water,
         });
+        let bottom_z = center.z() + 0.5 * self.hydro.height_m();
+        let (seabed_force_n, above_seabed_m) = match &self.seabed {
+            Some(b) => {
+                let (f, p) = b.force(bottom_z, velocity);
+                (f, -p)
+            }
+            None => (Vec3::zeros(), f64::NAN),
+        };
         let (contact_n, penetration_m) = match (self.deck, &s.deck) {
             (Some(d), Some(landing)) => deck_contact(
                 &d,
@@ -122,7 +146,11 @@ impl<M: Models> StepDynamics<'_, M> {
         let input = LiftInput {
             tip_position_m: s.tip.position_m,
             tip_velocity_m_s: s.tip.velocity_m_s,
-            external_force_n: hydro.total_n + contact_n,
+            external_force_n: if self.seabed.is_some() {
+                hydro.total_n + contact_n + seabed_force_n
+            } else {
+                hydro.total_n + contact_n
+            },
             added_mass_vertical_kg: a.z_kg,
             added_mass_horizontal_kg: 0.5 * (a.x_kg + a.y_kg),
             winch,
@@ -136,6 +164,8 @@ impl<M: Models> StepDynamics<'_, M> {
             hydro,
             contact_n,
             penetration_m,
+            seabed_force_n,
+            above_seabed_m,
         }
     }
 
