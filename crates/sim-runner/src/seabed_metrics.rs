@@ -129,7 +129,7 @@ impl SeabedAccumulator {
             seabed_contacts: self.contacts,
             seabed_lift_offs: self.lift_offs,
             hold_heave_amplitude_m: (self.hold_max >= self.hold_min)
-                .then(|| 0.5 * (self.hold_max - self.hold_min)),
+                .then_some(0.5 * (self.hold_max - self.hold_min)),
             tension_daf: self
                 .max_submerged_t
                 .map(|t| t / self.cfg.submerged_weight_n),

@@ -2,6 +2,8 @@
 //! per topic (one link instead of one per file).
 
 mod compensator;
+mod compensator_figures;
+mod composition;
 mod control_compensation;
 mod control_transfer_sway;
 mod engine;

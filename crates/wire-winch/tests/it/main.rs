@@ -3,7 +3,6 @@
 
 mod common;
 mod compensator;
-mod composition;
 mod energy;
 mod line;
 mod slack_drive;

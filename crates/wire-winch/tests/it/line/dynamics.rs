@@ -209,42 +209,37 @@ fn energy_is_conserved_with_damping_and_drag_off() {
 
 #[test]
 fn a_slack_payload_sinks_at_its_terminal_speed() {
-    // A 2.5 m sphere of 100 t, Cd 1 (hydro's model), on the massless
+    // A 2.5 m sphere of 100 t, fully submerged: buoyancy, quadratic drag
+    // with Cd 1 on its disc and added mass 1/2 rho V, on the massless
     // wire paid out at twice its terminal speed: the wire stays slack. (A
     // wire with mass trails behind a payload that sinks faster than it,
     // and the payload drags the wire below its slack part.)
     let mass = 1.0e5;
-    let payload = hydro::PayloadConfig {
-        mass_kg: mass,
-        ..hydro::PayloadConfig::default()
-    };
-    let hydro = payload.hydro_model(G).unwrap();
+    let (radius, cd, ca) = (1.25, 1.0, 0.5);
+    let volume = 4.0 / 3.0 * std::f64::consts::PI * radius * radius * radius;
+    let area = std::f64::consts::PI * radius * radius;
     let sys = LiftSystem::new(wire(EA_N), winch(), PayloadSpec { mass_kg: mass })
         .unwrap()
         .with_gravity(G)
         .unwrap();
     let line = LineLift::new(sys, LineSpec::one_segment(RHO)).unwrap();
     let v_ref = {
-        let c = hydro.coefficients();
-        let w = (mass - c.rho_kg_m3 * payload.volume_m3()) * G;
-        let area = std::f64::consts::PI * 1.25 * 1.25;
-        (2.0 * w / (c.rho_kg_m3 * c.drag[2] * area)).sqrt()
+        let w = (mass - RHO * volume) * G;
+        (2.0 * w / (RHO * cd * area)).sqrt()
     };
     let speed = 2.0 * v_ref;
     let tip = Vec3::<Ned>::new(0.0, 0.0, -20.0);
     let l0 = 120.0;
     let mut x = line.equilibrium_state(tip, l0, Vec3::zeros()).unwrap();
     let input = |t: f64, x: &LineState| {
-        let h = hydro.evaluate(&liftsim_core::hydro::HydroInput {
-            center_m: line.payload_position_m(x),
-            velocity_m_s: line.payload_velocity_m_s(x),
-            ..Default::default()
-        });
+        let v = line.payload_velocity_m_s(x);
+        let drag = v * (-0.5 * RHO * cd * area * v.norm());
+        let buoyancy = Vec3::<Ned>::new(0.0, 0.0, -RHO * volume * G);
         LiftInput {
             tip_position_m: tip,
-            external_force_n: h.total_n,
-            added_mass_vertical_kg: h.added_mass.z_kg,
-            added_mass_horizontal_kg: h.added_mass.x_kg,
+            external_force_n: drag + buoyancy,
+            added_mass_vertical_kg: ca * RHO * volume,
+            added_mass_horizontal_kg: ca * RHO * volume,
             winch: WinchCommand {
                 payout_ref_m: l0 + speed * t,
                 payout_rate_ff_m_s: speed,
