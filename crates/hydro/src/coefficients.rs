@@ -9,6 +9,7 @@
 //! | horizontal cylinder (axis x) | y, z: `C_A = 1.0`, `A = rho pi R^2 L` (2-D potential flow; DNV-RP-H103 Table A-1); x (axial): circular-disc value `rho D^3 / 3` (estimate) | y, z cross-flow 1.2; x axial 1.0 (estimates) |
 //! | vertical cylinder | x, y: `C_A = 1.0`, `rho pi R^2 H` (Table A-1 strip value); z: disc value `rho D^3 / 3` (estimate) | x, y cross-flow 1.2; z axial 1.0 (estimates) |
 //! | box | each axis: disc of equal area to the face normal to it, `(8/3) rho r_eq^3`, `r_eq = sqrt(face/pi)` (estimate) | 1.05 all axes (cube face-on; estimate) |
+//! | generic | the box's of its envelope, the heave value reduced for a perforated structure by `[payload]` ([`perforation_reduction`]) | 2.0 on the given projected areas (a flat plate normal to the flow; estimate) |
 //!
 //! "Estimate" means the value is a common engineering figure that this
 //! project could not check against the text of DNV-RP-H103 (whose tables
@@ -174,6 +175,8 @@ pub fn default_drag_coefficients(shape: &PayloadShape) -> [f64; 3] {
         PayloadShape::HorizontalCylinder { .. } => [1.0, 1.2, 1.2],
         PayloadShape::VerticalCylinder { .. } => [1.2, 1.2, 1.0],
         PayloadShape::Box { .. } => [1.05, 1.05, 1.05],
+        // On the given projected areas: a flat-plate-like frame.
+        PayloadShape::Generic { .. } => [2.0, 2.0, 2.0],
     }
 }
 
@@ -197,7 +200,13 @@ pub fn default_added_mass_kg(shape: &PayloadShape, rho_kg_m3: f64) -> [f64; 3] {
             let a = rho_kg_m3 * shape.volume_m3();
             [a, a, disc(0.5 * diameter_m)]
         }
-        PayloadShape::Box {
+        PayloadShape::Generic {
+            length_x_m,
+            width_y_m,
+            height_m,
+            ..
+        }
+        | PayloadShape::Box {
             length_x_m,
             width_y_m,
             height_m,
@@ -209,5 +218,25 @@ pub fn default_added_mass_kg(shape: &PayloadShape, rho_kg_m3: f64) -> [f64; 3] {
                 disc(r_eq(length_x_m * width_y_m)),
             ]
         }
+    }
+}
+
+/// Reduction of a structure's heave added mass by its perforation ratio
+/// `p` (perforated area over total, in [0, 1)), DNV-RP-H103 (2011) 4.6.2.5:
+///
+/// ```text
+/// p <= 5 %        1
+/// 5 < p <= 34 %   0.7 + 0.3 cos(pi (p - 5) / 34)
+/// p > 34 %        exp((10 - p) / 28)
+/// ```
+/// (`p` in percent.)
+pub fn perforation_reduction(perforation_ratio: f64) -> f64 {
+    let p = 100.0 * perforation_ratio;
+    if p <= 5.0 {
+        1.0
+    } else if p <= 34.0 {
+        0.7 + 0.3 * (core::f64::consts::PI * (p - 5.0) / 34.0).cos()
+    } else {
+        ((10.0 - p) / 28.0).exp()
     }
 }

@@ -26,6 +26,10 @@ pub enum ShapeKind {
     /// A box with faces normal to the NED axes: `length_m` (along x),
     /// `width_m` (along y), `height_m`.
     Box,
+    /// A subsea structure as DNV-RP-H103 gives one: an envelope
+    /// `length_m` x `width_m` x `height_m`, its displaced `volume_m3`, its
+    /// projected areas, heave added mass and perforation ratio.
+    Generic,
 }
 
 impl ShapeKind {
@@ -36,6 +40,7 @@ impl ShapeKind {
             Self::HorizontalCylinder => "horizontal-cylinder",
             Self::VerticalCylinder => "vertical-cylinder",
             Self::Box => "box",
+            Self::Generic => "generic",
         }
     }
 }
@@ -60,6 +65,35 @@ pub struct PayloadConfig {
     /// Vertical cylinder and box: height, m, in (0, 100].
     #[serde(skip_serializing_if = "Option::is_none")]
     pub height_m: Option<f64>,
+    /// Generic: displaced volume fully submerged (the steel and the
+    /// buoyancy, not the envelope), m^3, in (0, the envelope's volume].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub volume_m3: Option<f64>,
+    /// Generic: projected area normal to NED x (the drag area of flow
+    /// along x), m^2, in [0, width x height]. `None` (default): width x
+    /// height x (1 - perforation_ratio).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub projected_area_x_m2: Option<f64>,
+    /// Generic: the same normal to NED y, m^2, in [0, length x height].
+    /// `None` (default): length x height x (1 - perforation_ratio).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub projected_area_y_m2: Option<f64>,
+    /// Generic: heave drag area (projected on a horizontal plane), m^2, in
+    /// [0, length x width]; it also sets the flat bottom's entry
+    /// transition. `None` (default): length x width x (1 -
+    /// perforation_ratio).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drag_area_z_m2: Option<f64>,
+    /// Generic: heave added mass fully submerged (A33), kg, in [0, 1e8].
+    /// `None` (default): the envelope's box value (crate docs) times the
+    /// perforation reduction of DNV-RP-H103 4.6.2.5
+    /// ([`crate::coefficients::perforation_reduction`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub heave_added_mass_kg: Option<f64>,
+    /// Generic: perforation ratio (open area over total) of the roof and
+    /// the sides, in [0, 0.9]. Default 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub perforation_ratio: Option<f64>,
     /// Mass in air, kg, in (0, 1e7]. Default 21 000 (the thesis's value).
     pub mass_kg: f64,
     /// Quadratic drag coefficient, in [0, 10]. Default 1.0 (thesis 5.5).
@@ -92,6 +126,12 @@ impl Default for PayloadConfig {
             length_m: None,
             width_m: None,
             height_m: None,
+            volume_m3: None,
+            projected_area_x_m2: None,
+            projected_area_y_m2: None,
+            drag_area_z_m2: None,
+            heave_added_mass_kg: None,
+            perforation_ratio: None,
             mass_kg: thesis::PAYLOAD_MASS_KG,
             cd: thesis::PAYLOAD_DRAG_COEFFICIENT,
             ca: None,
@@ -128,9 +168,17 @@ impl PayloadConfig {
     /// The geometry in this crate's terms, checking the dimensions; `at` is
     /// the section's TOML path.
     pub fn geometry(&self, at: &str) -> Result<PayloadShape, InvalidParameter> {
-        let f = |name| field(at, name);
+        let f = |name: &str| field(at, name);
         let why = format!("by {} = \"{}\"", f("shape"), self.shape.name());
         let dim = Range::Pos(100.0);
+        if self.shape != ShapeKind::Generic {
+            unused(&f("volume_m3"), &self.volume_m3, &why)?;
+            unused(&f("projected_area_x_m2"), &self.projected_area_x_m2, &why)?;
+            unused(&f("projected_area_y_m2"), &self.projected_area_y_m2, &why)?;
+            unused(&f("drag_area_z_m2"), &self.drag_area_z_m2, &why)?;
+            unused(&f("heave_added_mass_kg"), &self.heave_added_mass_kg, &why)?;
+            unused(&f("perforation_ratio"), &self.perforation_ratio, &why)?;
+        }
         Ok(match self.shape {
             ShapeKind::Sphere => {
                 unused(&f("length_m"), &self.length_m, &why)?;
@@ -167,7 +215,34 @@ impl PayloadConfig {
                     height_m: dim.require(&f("height_m"), self.height_m)?,
                 }
             }
+            ShapeKind::Generic => {
+                unused(&f("diameter_m"), &self.diameter_m, &why)?;
+                let l = dim.require(&f("length_m"), self.length_m)?;
+                let w = dim.require(&f("width_m"), self.width_m)?;
+                let h = dim.require(&f("height_m"), self.height_m)?;
+                let open = 1.0 - self.perforation(at)?;
+                let area = |name: &str, v: Option<f64>, full: f64| {
+                    Range::NonNeg(full).check(&f(name), v.unwrap_or(full * open))
+                };
+                PayloadShape::Generic {
+                    length_x_m: l,
+                    width_y_m: w,
+                    height_m: h,
+                    volume_m3: Range::Pos(l * w * h).require(&f("volume_m3"), self.volume_m3)?,
+                    area_x_m2: area("projected_area_x_m2", self.projected_area_x_m2, w * h)?,
+                    area_y_m2: area("projected_area_y_m2", self.projected_area_y_m2, l * h)?,
+                    area_z_m2: area("drag_area_z_m2", self.drag_area_z_m2, l * w)?,
+                }
+            }
         })
+    }
+
+    /// The perforation ratio (generic payload; 0 otherwise), checked.
+    fn perforation(&self, at: &str) -> Result<f64, InvalidParameter> {
+        Range::NonNeg(0.9).check(
+            &field(at, "perforation_ratio"),
+            self.perforation_ratio.unwrap_or(0.0),
+        )
     }
 
     /// The payload's vertical extent, m (NaN when a dimension is missing):
@@ -200,6 +275,19 @@ impl PayloadConfig {
         let added = self
             .ca
             .map(|ca| ca * self.water_density_kg_m3 * shape.volume_m3());
+        let added_z = match shape {
+            PayloadShape::Generic { .. } => {
+                let box_z =
+                    crate::coefficients::default_added_mass_kg(&shape, self.water_density_kg_m3)[2];
+                let reduced = box_z
+                    * crate::coefficients::perforation_reduction(self.perforation("payload")?);
+                Some(Range::NonNeg(1e8).check(
+                    "payload.heave_added_mass_kg",
+                    self.heave_added_mass_kg.unwrap_or(reduced),
+                )?)
+            }
+            _ => added,
+        };
         HydroModel::new(
             shape,
             &HydroCoefficients {
@@ -210,7 +298,7 @@ impl PayloadConfig {
                 drag_coefficient_z: Some(self.cd),
                 added_mass_x_kg: added,
                 added_mass_y_kg: added,
-                added_mass_z_kg: added,
+                added_mass_z_kg: added_z,
                 ..HydroCoefficients::default()
             },
         )
@@ -228,6 +316,67 @@ mod tests {
         assert_eq!(p.height_m(), 2.5);
         // (4/3) pi (d/2)^3 = 8.18 m^3 (the corrected thesis eq. 5.4).
         assert!((p.volume_m3() - 8.1812).abs() < 1e-3);
+    }
+
+    #[test]
+    fn a_generic_payload_takes_its_own_volume_areas_and_added_mass() {
+        let p = PayloadConfig {
+            shape: ShapeKind::Generic,
+            length_m: Some(12.0),
+            width_m: Some(12.0),
+            height_m: Some(6.0),
+            volume_m3: Some(20.0),
+            perforation_ratio: Some(0.2),
+            mass_kg: 1.5e5,
+            ..PayloadConfig::default()
+        };
+        p.validate("payload").unwrap();
+        assert_eq!(p.volume_m3(), 20.0);
+        let w = p.submerged_weight_n(9.81);
+        assert!((w - (1.5e5 - 1025.0 * 20.0) * 9.81).abs() < 1e-6);
+        let m = p.hydro_model(9.81).unwrap();
+        // Heave: the 144 m^2 disc (8/3 rho r^3, r = sqrt(144/pi)) times
+        // 0.7 + 0.3 cos(15 pi / 34) at 20 % perforation.
+        let r: f64 = (144.0 / std::f64::consts::PI).sqrt();
+        let want = 8.0 / 3.0
+            * 1025.0
+            * r
+            * r
+            * r
+            * (0.7 + 0.3 * (15.0 * std::f64::consts::PI / 34.0).cos());
+        let got = m.coefficients().added_mass_full_kg[2];
+        assert!((got - want).abs() < 1e-6 * want, "{got} vs {want}");
+        let full = m.submerged(6.0);
+        assert!((full.area_z_m2 - 144.0 * 0.8).abs() < 1e-9);
+        assert!((full.area_x_m2 - 72.0 * 0.8).abs() < 1e-9);
+        assert!((m.submerged(3.0).volume_m3 - 10.0).abs() < 1e-12);
+        let e = PayloadConfig {
+            volume_m3: Some(1000.0),
+            ..p
+        }
+        .validate("payload")
+        .unwrap_err();
+        assert_eq!(e.name, "payload.volume_m3");
+        let e = PayloadConfig {
+            perforation_ratio: Some(0.2),
+            ..PayloadConfig::default()
+        }
+        .validate("payload")
+        .unwrap_err();
+        assert!(
+            e.allowed.contains("not used by payload.shape = \"sphere\""),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_perforation_reduction_is_continuous() {
+        use crate::coefficients::perforation_reduction as r;
+        assert_eq!(r(0.05), 1.0);
+        assert!((r(0.05 + 1e-9) - 1.0).abs() < 1e-6);
+        // The two upper branches nearly meet at 34 % (0.432 and 0.424).
+        assert!((r(0.339_999) - r(0.340_001)).abs() < 1e-2);
+        assert!(r(0.5) < r(0.3) && r(0.3) < r(0.1));
     }
 
     #[test]

@@ -121,9 +121,9 @@ impl HydroModel {
                     self.half_height_m
                 }
             }
-            PayloadShape::VerticalCylinder { .. } | PayloadShape::Box { .. } => {
-                self.half_height_m - 0.5 * h
-            }
+            PayloadShape::VerticalCylinder { .. }
+            | PayloadShape::Box { .. }
+            | PayloadShape::Generic { .. } => self.half_height_m - 0.5 * h,
         };
         Vec3::new(center_m.x(), center_m.y(), center_m.z() + below_centre_m)
     }

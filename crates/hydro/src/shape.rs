@@ -40,6 +40,27 @@ pub enum PayloadShape {
         /// Height along NED z, m.
         height_m: f64,
     },
+    /// A subsea structure as DNV-RP-H103 describes one: a box-shaped
+    /// envelope (its areas set where the payload is under water) holding
+    /// a displaced volume of its own, with given projected areas. Its
+    /// submerged volume and horizontal areas grow in proportion to the
+    /// submergence, its vertical area by the flat bottom's smoothstep.
+    Generic {
+        /// Envelope along NED x, m.
+        length_x_m: f64,
+        /// Envelope along NED y, m.
+        width_y_m: f64,
+        /// Envelope along NED z, m.
+        height_m: f64,
+        /// Displaced volume fully submerged, m^3 (<= the envelope's).
+        volume_m3: f64,
+        /// Projected area normal to NED x (drag in x), m^2.
+        area_x_m2: f64,
+        /// Projected area normal to NED y, m^2.
+        area_y_m2: f64,
+        /// Projected area normal to NED z (heave drag area), m^2.
+        area_z_m2: f64,
+    },
     /// Rectangular box with faces normal to the NED axes.
     Box {
         /// Extent along NED x, m.
@@ -103,6 +124,28 @@ impl PayloadShape {
                 check::positive("width_y_m", width_y_m)?;
                 check::positive("height_m", height_m)?;
             }
+            Self::Generic {
+                length_x_m,
+                width_y_m,
+                height_m,
+                volume_m3,
+                area_x_m2,
+                area_y_m2,
+                area_z_m2,
+            } => {
+                check::positive("length_x_m", length_x_m)?;
+                check::positive("width_y_m", width_y_m)?;
+                check::positive("height_m", height_m)?;
+                check::in_range(
+                    "volume_m3",
+                    volume_m3,
+                    0.0,
+                    length_x_m * width_y_m * height_m,
+                )?;
+                check::in_range("area_x_m2", area_x_m2, 0.0, width_y_m * height_m)?;
+                check::in_range("area_y_m2", area_y_m2, 0.0, length_x_m * height_m)?;
+                check::in_range("area_z_m2", area_z_m2, 0.0, length_x_m * width_y_m)?;
+            }
         }
         Ok(())
     }
@@ -111,7 +154,9 @@ impl PayloadShape {
     pub fn height_m(&self) -> f64 {
         match *self {
             Self::Sphere { diameter_m } | Self::HorizontalCylinder { diameter_m, .. } => diameter_m,
-            Self::VerticalCylinder { height_m, .. } | Self::Box { height_m, .. } => height_m,
+            Self::VerticalCylinder { height_m, .. }
+            | Self::Box { height_m, .. }
+            | Self::Generic { height_m, .. } => height_m,
         }
     }
 
@@ -137,6 +182,7 @@ impl PayloadShape {
                 width_y_m,
                 height_m,
             } => length_x_m * width_y_m * height_m,
+            Self::Generic { volume_m3, .. } => volume_m3,
         }
     }
 
@@ -153,6 +199,11 @@ impl PayloadShape {
                 length_m,
             } => 2.0 * (h * (diameter_m - h)).max(0.0).sqrt() * length_m,
             Self::VerticalCylinder { diameter_m, .. } => PI * 0.25 * diameter_m * diameter_m,
+            Self::Generic {
+                volume_m3,
+                height_m,
+                ..
+            } => volume_m3 / height_m,
             Self::Box {
                 length_x_m,
                 width_y_m,
@@ -173,6 +224,7 @@ impl PayloadShape {
                 width_y_m,
                 ..
             } => Some(length_x_m * width_y_m),
+            Self::Generic { area_z_m2, .. } => Some(area_z_m2),
             _ => None,
         }
     }
@@ -261,6 +313,26 @@ impl PayloadShape {
                     area_x_m2: width_y_m * h,
                     area_y_m2: length_x_m * h,
                     area_z_m2: bottom * f,
+                    heave_profile: f,
+                    heave_profile_slope_per_m: df,
+                }
+            }
+            Self::Generic {
+                volume_m3,
+                area_x_m2,
+                area_y_m2,
+                area_z_m2,
+                ..
+            } => {
+                let (f, df) = smoothstep(h, transition_m);
+                let u = h / height;
+                Submerged {
+                    submergence_m: h,
+                    volume_m3: volume_m3 * u,
+                    volume_fraction: u,
+                    area_x_m2: area_x_m2 * u,
+                    area_y_m2: area_y_m2 * u,
+                    area_z_m2: area_z_m2 * f,
                     heave_profile: f,
                     heave_profile_slope_per_m: df,
                 }

@@ -2,7 +2,8 @@
 //! crate's object; this module passes between them what one section needs
 //! from another (the tip's height for the wire's deck length and the
 //! compensated reference, the winch's limits for the controller, the
-//! payload's mass for the deck contact).
+//! payload's mass for the deck and seabed contact, the plan's deepest
+//! point for the distributed wire's segments and the current's profile).
 
 use control::limiter::ActuatorLimits;
 use control::running_wheel::RailWheel;
@@ -11,10 +12,12 @@ use control::{ControllerParams, Feedforward};
 use crane_kinematics::{HeldCrane, TipBodyMotion};
 use liftsim_core::Vec3;
 use sim_runner::Error;
-use sim_runner::engine::{DeckContact, DeckTarget, EngineSetup, Stock};
+use sim_runner::engine::{DeckContact, DeckTarget, EngineSetup, SetDown, Stock};
 use sim_runner::metrics::{MetricsConfig, ResidualWindow};
+use sim_runner::operation::{Operation, Phase};
 use sim_runner::reference::ReferencePath;
-use wire_winch::{CompensatedLift, LiftSystem};
+use sim_runner::seabed_metrics::SeabedMetricsConfig;
+use wire_winch::{CompensatedLift, LiftSystem, LineLift};
 
 use liftsim_core::consts::STANDARD_GRAVITY_M_S2 as G_M_S2;
 
@@ -57,6 +60,42 @@ pub fn compensated_lift(s: &Scenario, lift: LiftSystem) -> Result<Option<Compens
     Ok(Some(CompensatedLift::new(lift, c, balance, submerged)?))
 }
 
+/// The distributed wire of scenario `s` on `lift` (`None` for the
+/// one-segment wire): `wire.segments` segments (or its default from the
+/// longest hanging wire of the plan), in the scenario's current.
+pub fn line_lift(s: &Scenario, lift: &LiftSystem) -> Result<Option<LineLift>, Error> {
+    let plan = s.plan()?;
+    let longest = s.deepest_hanging_m(&plan);
+    let line = wire_winch::line_lift(
+        lift.clone(),
+        &s.wire,
+        longest,
+        s.payload.water_density_kg_m3,
+    )?;
+    if !line.spec().is_distributed() {
+        return Ok(None);
+    }
+    Ok(Some(match current_profile(s, &plan) {
+        Some(c) => line.with_current(c),
+        None => line,
+    }))
+}
+
+/// The current of scenario `s`, sampled down to the plan's deepest point
+/// (`None`: still water).
+pub fn current_profile(
+    s: &Scenario,
+    plan: &Operation,
+) -> Option<liftsim_core::current::CurrentProfile> {
+    let c = s.current.as_ref()?;
+    let deepest = plan
+        .phases
+        .iter()
+        .filter_map(|p| p.target_depth_m())
+        .fold(s.sea.depth_m.unwrap_or(0.0), f64::max);
+    c.profile(deepest, s.sea.depth_m)
+}
+
 /// The controller's parameters: the compensators hold the payload against
 /// the crane tip's (and the vessel's) position at rest, `tip_rest_up_m` and
 /// 0, which is what a high-passed MRU signal is referred to.
@@ -85,7 +124,8 @@ pub fn engine_setup(s: &Scenario) -> Result<(EngineSetup<Stock>, MetricsConfig),
     let hydro = s.payload.hydro_model(G_M_S2)?;
     let controller = controller_params(s, -tip.position_m.z()).build(sim.dt_s)?;
     let sensors = SensorSuite::new(&s.measurement.suite(), sim.dt_s)?;
-    let reference = ReferencePath::new(&s.plan()?, s.payload.height_m());
+    let plan = s.plan()?;
+    let reference = ReferencePath::new(&plan, s.payload.height_m());
     let deck = match &s.second_vessel {
         Some(v) => {
             let [x, y, z] = v.landing_point_body_m()?;
@@ -122,11 +162,27 @@ pub fn engine_setup(s: &Scenario) -> Result<(EngineSetup<Stock>, MetricsConfig),
             s.payload.initial_swing_y_deg.to_radians(),
         ],
         running_wheel: s.control.running_wheel.map(RailWheel::new).transpose()?,
-        current: None,
-        seabed: None,
-        set_down: None,
+        current: current_profile(s, &plan),
+        seabed: s
+            .seabed_depth_m()
+            .zip(s.seabed)
+            .map(|(depth, b)| b.contact(depth, s.payload.mass_kg)),
+        set_down: set_down(s, &plan),
     };
     Ok((setup, metrics_config(s)))
+}
+
+/// The set-down of plan `op` as the engine runs it (`None` without one).
+fn set_down(s: &Scenario, op: &Operation) -> Option<SetDown> {
+    op.phases.iter().enumerate().find_map(|(i, p)| match *p {
+        Phase::SetDown {
+            tension_fraction, ..
+        } => Some(SetDown {
+            phase: i,
+            tension_n: tension_fraction * s.payload.submerged_weight_n(G_M_S2),
+        }),
+        _ => None,
+    })
 }
 
 /// What the metrics need from scenario `s`.
@@ -137,6 +193,24 @@ pub fn metrics_config(s: &Scenario) -> MetricsConfig {
         slack_threshold_n: 0.0,
         residual_window: ResidualWindow::for_mode(s.control.mode),
         compensator_stroke_m: s.compensator.map(|c| c.stroke_m),
-        seabed: None,
+        seabed: s.seabed.map(|_| SeabedMetricsConfig {
+            submerged_weight_n: s.payload.submerged_weight_n(G_M_S2),
+            hold_window_s: s.plan().ok().and_then(|op| hold_before_set_down_s(&op, s)),
+        }),
     }
+}
+
+/// The plan's hold just before its set-down, `[start, end]`, s.
+fn hold_before_set_down_s(op: &Operation, s: &Scenario) -> Option<[f64; 2]> {
+    let i = op
+        .phases
+        .iter()
+        .position(|p| matches!(p, Phase::SetDown { .. }))?;
+    let hold = i.checked_sub(1)?;
+    if !matches!(op.phases[hold], Phase::Hold { .. }) {
+        return None;
+    }
+    let path = ReferencePath::new(op, s.payload.height_m());
+    let segs: Vec<_> = path.segments.iter().filter(|g| g.phase == hold).collect();
+    Some([segs.first()?.t_start_s, segs.last()?.t_end_s])
 }

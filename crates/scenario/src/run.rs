@@ -4,7 +4,7 @@
 use sim_runner::engine::{Engine, RunOutput};
 use sim_runner::sample::Sample;
 
-use crate::build::{compensated_lift, engine_setup};
+use crate::build::{compensated_lift, engine_setup, line_lift};
 use crate::summary::CompensatorSummary;
 use crate::{Scenario, ScenarioError, Summary};
 
@@ -33,8 +33,15 @@ pub fn run_scenario(
     progress: &mut dyn FnMut(f64),
 ) -> Result<RunResult, ScenarioError> {
     let (setup, metrics_cfg) = engine_setup(scenario)?;
-    let (output, compensator) = match compensated_lift(scenario, setup.lift)? {
-        None => (Engine::new(setup, metrics_cfg)?.run(progress)?, None),
+    let line = line_lift(scenario, &setup.lift)?;
+    let (output, compensator) = match compensated_lift(scenario, setup.lift.clone())? {
+        None => match line {
+            None => (Engine::new(setup, metrics_cfg)?.run(progress)?, None),
+            Some(line) => (
+                Engine::new(setup.with_lift(line), metrics_cfg)?.run(progress)?,
+                None,
+            ),
+        },
         Some(lift) => {
             let summary = CompensatorSummary::of(&lift, scenario);
             let engine = Engine::new(setup.with_lift(lift), metrics_cfg)?;

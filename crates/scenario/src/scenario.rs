@@ -6,8 +6,10 @@
 //! the derived defaults of `[control]` (the wave number of the sea's peak,
 //! the payload's height and submerged weight), the plan's depths against
 //! the payload's height, the second vessel a landing or `deck` mode needs,
-//! the compensator's balance against the payload's weight,
-//! and the RAO files' paths relative to the scenario file.
+//! the compensator's balance against the payload's weight, the seabed at
+//! the sea's depth below the plan, the wire with mass that a compensator
+//! does not yet carry, and the RAO files' paths relative to the scenario
+//! file.
 
 use std::path::{Path, PathBuf};
 
@@ -18,9 +20,10 @@ use liftsim_core::InvalidParameter;
 use liftsim_core::consts::STANDARD_GRAVITY_M_S2 as G_M_S2;
 use serde::{Deserialize, Serialize};
 use sim_runner::operation::{Operation, OperationConfig};
+use sim_runner::seabed::SeabedConfig;
 use sim_runner::simulation::SimulationConfig;
 use vessel_rao::{SecondVesselConfig, VesselConfig};
-use waves::SeaConfig;
+use waves::{CurrentConfig, SeaConfig};
 use wire_winch::{CompensatorConfig, WinchConfig, WireConfig};
 
 use crate::bundled::normalise;
@@ -83,6 +86,13 @@ pub struct Scenario {
     /// `[second_vessel]`, when the scenario has a receiving vessel.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub second_vessel: Option<SecondVesselConfig>,
+    /// `[current]`, a steady current (on the payload and a distributed
+    /// wire's nodes).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub current: Option<CurrentConfig>,
+    /// `[seabed]`, a flat seabed at `sea.depth_m` the payload can land on.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seabed: Option<SeabedConfig>,
 }
 
 impl Scenario {
@@ -102,7 +112,27 @@ impl Scenario {
             v.validate("second_vessel")?;
         }
         let has_deck = self.second_vessel.is_some();
-        self.plan()?;
+        if let Some(c) = &self.current {
+            c.validate("current", self.sea.depth_m)?;
+        }
+        if let Some(b) = &self.seabed {
+            b.validate("seabed")?;
+            if self.sea.depth_m.is_none() {
+                return Err(InvalidParameter::new(
+                    "sea.depth_m",
+                    "unset",
+                    "[seabed] lies at the sea's depth: set sea.depth_m (m, in (0, 10000])",
+                ));
+            }
+        }
+        let plan = self.plan()?;
+        if self.compensator.is_some() && self.wire.segments_for(self.deepest_hanging_m(&plan)) > 1 {
+            return Err(InvalidParameter::new(
+                "wire.segments",
+                self.wire.segments_for(self.deepest_hanging_m(&plan)),
+                "a [compensator] in the load path needs the one-segment wire: set wire.segments = 1",
+            ));
+        }
         self.control.validate("control")?;
         if self.control.mode == Mode::Deck && !has_deck {
             return Err(InvalidParameter::new(
@@ -187,7 +217,25 @@ impl Scenario {
             "operation",
             self.payload.height_m(),
             self.second_vessel.is_some(),
-            None,
+            self.seabed_depth_m(),
         )
+    }
+
+    /// Depth of the seabed, m (`None` without `[seabed]`).
+    pub fn seabed_depth_m(&self) -> Option<f64> {
+        self.seabed.and(self.sea.depth_m)
+    }
+
+    /// The longest wire hanging below the crane tip in plan `op`, m: from
+    /// the tip (at its highest, with the vessel at rest) to the payload's
+    /// top at the plan's deepest point.
+    pub fn deepest_hanging_m(&self, op: &Operation) -> f64 {
+        let deepest = op
+            .phases
+            .iter()
+            .filter_map(|p| p.target_depth_m())
+            .fold(0.0, f64::max);
+        let tip_up = self.crane.tip_body().map_or(0.0, |t| -t.position_m.z());
+        (tip_up + deepest - self.payload.height_m()).max(1.0)
     }
 }

@@ -3,6 +3,8 @@
 //! level) with elevations positive **up**.
 //!
 //! * [`config`]: `[sea]`, the sea state of a scenario, and its realisation.
+//! * [`current`]: `[current]`, a steady current against depth (uniform,
+//!   power law or table) and its sampled profile.
 //! * [`spectrum`]: Pierson-Moskowitz (Hs/Tp, Hs/wp, and the ITTC/MSS
 //!   modified forms by T1, Tz, T0), JONSWAP with exact numerical
 //!   normalisation and the DNV gamma rule; moments and Hm0, Tp, Tm01, Tz, Te.
@@ -22,6 +24,7 @@
 //! travels **towards**, from north towards east. See `docs/waves.md`.
 
 pub mod config;
+pub mod current;
 pub mod dispersion;
 pub mod error;
 pub mod fast;
@@ -33,6 +36,7 @@ pub mod spectrum;
 pub mod spreading;
 
 pub use config::{SeaConfig, SeaKind};
+pub use current::{CurrentConfig, CurrentKind};
 pub use dispersion::{wavenumber_rad_m, wavenumber_with_gravity};
 pub use error::{Error, Result};
 pub use fast::{AnchorFactors, FixedPointEvaluator, VelocityCoefficients};

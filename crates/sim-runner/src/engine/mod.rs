@@ -42,4 +42,6 @@ pub mod setup;
 pub mod stage;
 
 pub use run::{Engine, RunOutput};
-pub use setup::{DeckContact, DeckTarget, EngineSetup, Models, Stock, WithController, WithLift};
+pub use setup::{
+    DeckContact, DeckTarget, EngineSetup, Models, SetDown, Stock, WithController, WithLift,
+};
