@@ -9,6 +9,7 @@ use crate::Error;
 
 pub mod check;
 pub mod dnv_splash;
+pub mod modes;
 pub mod rao;
 pub mod realise;
 pub mod run;
@@ -40,6 +41,10 @@ pub enum Command {
     Run(run::RunArgs),
     /// Validates a scenario file without running it and prints it resolved.
     Check(check::CheckArgs),
+    /// Natural periods of the crane-wire-payload system at each wire
+    /// length (vertical and pendulum), and the depth where the first
+    /// vertical period meets the sea's peak period.
+    Modes(modes::ModesArgs),
     /// Lists the bundled scenarios.
     Scenarios(scenarios::ScenariosArgs),
     /// Prints a wave spectrum S(omega) as CSV (omega_rad_s,s_m2s_rad).
@@ -82,6 +87,7 @@ pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<(), Error> {
         Some(command) => match command {
             Command::Run(a) => run::run(&a, out),
             Command::Check(a) => check::run(&a, out),
+            Command::Modes(a) => modes::run(&a, out),
             Command::Scenarios(a) => scenarios::run(&a, out),
             Command::Spectrum(a) => spectrum::run(&a, out),
             Command::Realise(a) => realise::run(&a, out),

@@ -20,6 +20,7 @@
 //! * [`run`]: one run of a scenario.
 //! * [`summary`]: what `summary.json` holds.
 //! * [`dnv`]: the DNV-RP-H103 simplified method for a scenario.
+//! * [`modes`]: the natural periods at chosen wire lengths.
 //! * [`bundled`]: the bundled scenarios in data/scenarios/.
 //! * [`error`]: [`ScenarioError`], one message per problem.
 
@@ -30,6 +31,7 @@ pub mod error;
 pub mod files;
 pub mod imports;
 mod locate;
+pub mod modes;
 pub mod overrides;
 pub mod run;
 pub mod scenario;

@@ -2,6 +2,7 @@
 //! per topic (one link instead of one per file).
 
 mod cli_dnv_splash;
+mod cli_modes;
 mod cli_rao;
 mod cli_run;
 mod cli_scenario;
