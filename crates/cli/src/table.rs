@@ -27,7 +27,7 @@ pub const EFFICIENCY_NOTE: &str = "(*) 1 - payload residual RMS / tip heave RMS:
 /// The rows: label, unit, value per summary.
 fn rows(s: &Summary) -> Vec<(&'static str, String)> {
     let m = &s.metrics;
-    vec![
+    let mut rows = vec![
         (
             "max wire tension [kN]",
             format!("{:.1}", m.max_wire_tension_n / 1e3),
@@ -81,8 +81,27 @@ fn rows(s: &Summary) -> Vec<(&'static str, String)> {
             "landing rel. velocity [m/s]",
             opt(m.landing_relative_velocity_m_s, 1.0, 3),
         ),
-        ("realtime factor", format!("{:.0}", s.realtime_factor)),
-    ]
+    ];
+    if let Some(b) = &m.seabed {
+        rows.extend([
+            (
+                "seabed landing speed [m/s]",
+                opt(b.seabed_landing_speed_m_s, 1.0, 3),
+            ),
+            (
+                "seabed contacts / lift-offs",
+                format!("{} / {}", b.seabed_contacts, b.seabed_lift_offs),
+            ),
+            (
+                "heave in the hold [m]",
+                opt(b.hold_heave_amplitude_m, 1.0, 3),
+            ),
+            ("tension DAF", opt(b.tension_daf, 1.0, 3)),
+            ("max top tension [kN]", opt(b.max_top_tension_n, 1e3, 1)),
+        ]);
+    }
+    rows.push(("realtime factor", format!("{:.0}", s.realtime_factor)));
+    rows
 }
 
 /// One run: a two-column table.

@@ -200,7 +200,8 @@ pub fn metrics_config(s: &Scenario) -> MetricsConfig {
     }
 }
 
-/// The plan's hold just before its set-down, `[start, end]`, s.
+/// The plan's hold just before its set-down, `[start, end]`, s, less
+/// the speed changes either side.
 fn hold_before_set_down_s(op: &Operation, s: &Scenario) -> Option<[f64; 2]> {
     let i = op
         .phases
@@ -212,5 +213,16 @@ fn hold_before_set_down_s(op: &Operation, s: &Scenario) -> Option<[f64; 2]> {
     }
     let path = ReferencePath::new(op, s.payload.height_m());
     let segs: Vec<_> = path.segments.iter().filter(|g| g.phase == hold).collect();
-    Some([segs.first()?.t_start_s, segs.last()?.t_end_s])
+    let (mut t0, mut t1) = (segs.first()?.t_start_s, segs.last()?.t_end_s);
+    // Without the speed changes that reach into it (`transitions =
+    // "ramp"`): the heave is the payload's motion while the plan holds.
+    for b in &path.blends {
+        if b.t_start_s() < t0 && b.t_end_s() > t0 {
+            t0 = b.t_end_s();
+        }
+        if b.t_start_s() < t1 && b.t_end_s() > t1 {
+            t1 = b.t_start_s();
+        }
+    }
+    (t1 > t0).then_some([t0, t1])
 }

@@ -8,4 +8,5 @@ mod control_compensation;
 mod control_transfer_sway;
 mod engine;
 mod reference_path;
+mod seabed;
 mod time_step;
