@@ -226,7 +226,7 @@ pub fn render_plots(
         vec![line(samples, "winch_power_w", blue, |s| s.winch_power_w)],
         "W",
     );
-    Ok(vec![
+    let mut plots = vec![
         (
             "hydro_force",
             time_plot(
@@ -284,6 +284,70 @@ pub fn render_plots(
                 &spans,
             )?,
         ),
+    ];
+    if samples.iter().any(|s| s.payload_to_seabed_m.is_finite()) {
+        plots.extend(seabed_plots(samples, payload_height_m)?);
+    }
+    Ok(plots)
+}
+
+/// Height above the seabed below which `landing.svg` shows the approach,
+/// m.
+const LANDING_WINDOW_M: f64 = 25.0;
+
+/// With a seabed: the payload's depth against the seabed's over the whole
+/// run (`payload_depth.svg`), and its approach, landing and heave on the
+/// seabed (`landing.svg`: height above the seabed once within
+/// [`LANDING_WINDOW_M`], and the seabed's reaction).
+fn seabed_plots(
+    samples: &[Sample],
+    payload_height_m: f64,
+) -> Result<Vec<(&'static str, String)>, Error> {
+    let blue = RGBColor(31, 119, 180);
+    let orange = RGBColor(255, 127, 14);
+    let half = 0.5 * payload_height_m;
+    let depth = time_plot(
+        "Payload depth and the seabed",
+        "depth of the lowest point, + down [m]",
+        &[
+            line(samples, "payload lowest point", blue, |s| {
+                -s.payload_z_up_m + half
+            }),
+            line(samples, "seabed", orange, |s| {
+                -s.payload_z_up_m + half + s.payload_to_seabed_m
+            }),
+        ],
+        &[],
+    )?;
+    let start = samples
+        .iter()
+        .position(|s| s.payload_to_seabed_m < LANDING_WINDOW_M)
+        .unwrap_or(samples.len());
+    let near = &samples[start..];
+    let (reaction, unit) = in_si_prefix(
+        vec![line(near, "seabed_force_up_n", orange, |s| {
+            s.seabed_force_up_n
+        })],
+        "N",
+    );
+    let landing = time_plot(
+        "Landing: payload above the seabed (heave and contacts)",
+        "payload_to_seabed_m, + clear [m]",
+        &[line(near, "payload_to_seabed_m", blue, |s| {
+            s.payload_to_seabed_m
+        })],
+        &[],
+    )?;
+    let force = time_plot(
+        "Seabed reaction on the payload",
+        &format!("force up [{unit}]"),
+        &reaction,
+        &[],
+    )?;
+    Ok(vec![
+        ("payload_depth", depth),
+        ("landing", landing),
+        ("seabed_force", force),
     ])
 }
 
@@ -314,5 +378,24 @@ mod tests {
             svg.contains("200") && !svg.contains("200.0"),
             "ticks as written"
         );
+    }
+
+    #[test]
+    fn a_run_with_a_seabed_adds_its_depth_and_landing_plots() {
+        let mk = |t: f64, gap: f64| Sample {
+            t_s: t,
+            payload_z_up_m: -100.0 + gap,
+            payload_to_seabed_m: gap,
+            seabed_force_up_n: if gap < 0.0 { 1.0e5 } else { 0.0 },
+            ..Sample::default()
+        };
+        let with: Vec<Sample> = (0..50).map(|i| mk(f64::from(i), 30.0 - f64::from(i))).collect();
+        let names: Vec<&str> = render_plots(&with, 2.0).unwrap().iter().map(|p| p.0).collect();
+        for n in ["payload_depth", "landing", "seabed_force", "wire_force"] {
+            assert!(names.contains(&n), "{names:?}");
+        }
+        let without = vec![Sample::default(); 3];
+        let names: Vec<&str> = render_plots(&without, 2.0).unwrap().iter().map(|p| p.0).collect();
+        assert!(!names.contains(&"landing"), "{names:?}");
     }
 }
