@@ -389,13 +389,23 @@ mod tests {
             seabed_force_up_n: if gap < 0.0 { 1.0e5 } else { 0.0 },
             ..Sample::default()
         };
-        let with: Vec<Sample> = (0..50).map(|i| mk(f64::from(i), 30.0 - f64::from(i))).collect();
-        let names: Vec<&str> = render_plots(&with, 2.0).unwrap().iter().map(|p| p.0).collect();
+        let with: Vec<Sample> = (0..50)
+            .map(|i| mk(f64::from(i), 30.0 - f64::from(i)))
+            .collect();
+        let names: Vec<&str> = render_plots(&with, 2.0)
+            .unwrap()
+            .iter()
+            .map(|p| p.0)
+            .collect();
         for n in ["payload_depth", "landing", "seabed_force", "wire_force"] {
             assert!(names.contains(&n), "{names:?}");
         }
         let without = vec![Sample::default(); 3];
-        let names: Vec<&str> = render_plots(&without, 2.0).unwrap().iter().map(|p| p.0).collect();
+        let names: Vec<&str> = render_plots(&without, 2.0)
+            .unwrap()
+            .iter()
+            .map(|p| p.0)
+            .collect();
         assert!(!names.contains(&"landing"), "{names:?}");
     }
 }

@@ -66,12 +66,7 @@ pub fn compensated_lift(s: &Scenario, lift: LiftSystem) -> Result<Option<Compens
 pub fn line_lift(s: &Scenario, lift: &LiftSystem) -> Result<Option<LineLift>, Error> {
     let plan = s.plan()?;
     let longest = s.deepest_hanging_m(&plan);
-    let line = wire_winch::line_lift(
-        lift.clone(),
-        &s.wire,
-        longest,
-        s.payload.water_density_kg_m3,
-    )?;
+    let line = wire_winch::line_lift(*lift, &s.wire, longest, s.payload.water_density_kg_m3)?;
     if !line.spec().is_distributed() {
         return Ok(None);
     }

@@ -99,7 +99,7 @@ pub fn modes(s: &Scenario, lengths_m: &[f64]) -> Result<ModesReport, Error> {
         static_force_z_n: -rho * G_M_S2 * s.payload.volume_m3(),
     };
     let at = |l: f64| -> Result<LengthModes, Error> {
-        let line = wire_winch::line_lift(lift.clone(), &s.wire, l, rho)?;
+        let line = wire_winch::line_lift(lift, &s.wire, l, rho)?;
         let m = line.modes(&input(l))?;
         Ok(LengthModes {
             length_m: l,

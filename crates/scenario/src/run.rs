@@ -34,7 +34,7 @@ pub fn run_scenario(
 ) -> Result<RunResult, ScenarioError> {
     let (setup, metrics_cfg) = engine_setup(scenario)?;
     let line = line_lift(scenario, &setup.lift)?;
-    let (output, compensator) = match compensated_lift(scenario, setup.lift.clone())? {
+    let (output, compensator) = match compensated_lift(scenario, setup.lift)? {
         None => match line {
             None => (Engine::new(setup, metrics_cfg)?.run(progress)?, None),
             Some(line) => (
