@@ -21,7 +21,7 @@ use wire_winch::{
 
 pub const G: f64 = 9.80665;
 pub const RHO: f64 = 1025.0;
-/// The rod: E A = 3e8 N, m = 25 kg/m, M_eff = 100 t.
+/// The reference rod: E A = 3e8 N, m = 25 kg/m, M_eff = 100 t.
 pub const EA_N: f64 = 3.0e8;
 pub const MU_KG_M: f64 = 25.0;
 pub const M_KG: f64 = 1.0e5;
@@ -66,7 +66,7 @@ pub fn rod_spec(segment_m: f64, max_nodes: usize) -> LineSpec {
     }
 }
 
-/// The rod with the end mass `M_KG` on segments of `segment_m`.
+/// The reference rod with the end mass `M_KG` on segments of `segment_m`.
 pub fn rod(segment_m: f64, max_nodes: usize) -> LineLift {
     let sys = LiftSystem::new(wire(EA_N), winch(), PayloadSpec { mass_kg: M_KG })
         .unwrap()

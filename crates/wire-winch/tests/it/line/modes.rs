@@ -20,7 +20,7 @@ fn input(l_m: f64) -> ModeInput {
 
 #[test]
 fn the_exact_rod_gives_the_issue_periods() {
-    // The reference itself: the issue's T1 for E A = 3e8 N, m = 25 kg/m,
+    // The reference itself: the published T1 for E A = 3e8 N, m = 25 kg/m,
     // M_eff = 100 t.
     let issue = [
         (1000.0, 3.778),
@@ -34,8 +34,8 @@ fn the_exact_rod_gives_the_issue_periods() {
         .fold(0.0, f64::max);
     check!(
         id: "wire_winch.line.rod_reference_periods",
-        what: "first root of kL tan kL = mL/M against the issue's T1 at 1000-4000 m",
-        reference: "issue 13: T1 = 3.778 / 5.553 / 7.054 / 8.433 s",
+        what: "first root of kL tan kL = mL/M against the published T1 at 1000-4000 m",
+        reference: "published: T1 = 3.778 / 5.553 / 7.054 / 8.433 s",
         unit: "s",
         measured: worst,
         at_most: 6e-4,

@@ -110,7 +110,7 @@ fn paying_out_and_hauling_in_through_node_changes_steps_no_tension() {
     check!(
         id: "wire_winch.line.payout_split_jump",
         what: "tension step at the top and at the payload when a node is added, paying out at 1 m/s from 100 to 600 m",
-        reference: "issue 13: no tension step when a segment is added (exact by construction: equal strain and strain rate)",
+        reference: "requirement: no tension step when a segment is added (exact by construction: equal strain and strain rate)",
         unit: "relative to the static top tension",
         measured: split_jump,
         at_most: 1e-9,
@@ -118,7 +118,7 @@ fn paying_out_and_hauling_in_through_node_changes_steps_no_tension() {
     check!(
         id: "wire_winch.line.haul_in_merge_jump",
         what: "tension step at the top and at the payload when a node is removed, hauling in at 1 m/s",
-        reference: "issue 13: no tension step above 1 % of the static tension",
+        reference: "requirement: no tension step above 1 % of the static tension",
         unit: "relative to the static top tension",
         measured: merge_jump,
         at_most: 0.01,
@@ -126,7 +126,7 @@ fn paying_out_and_hauling_in_through_node_changes_steps_no_tension() {
     check!(
         id: "wire_winch.line.payout_step_change",
         what: "change of the top tension over a step with a node change, paying out and hauling in at 1 m/s",
-        reference: "issue 13: no tension step above 1 % of the static tension",
+        reference: "requirement: no tension step above 1 % of the static tension",
         unit: "relative to the static top tension",
         measured: step_change,
         at_most: 0.01,
