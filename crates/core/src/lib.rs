@@ -13,6 +13,7 @@
 //! * [`ode`]: the fixed-step classical Runge-Kutta stepper.
 //! * [`simd`]: runtime dispatch of hot loops to the CPU's widest SIMD
 //!   instruction set, bitwise the same results on each.
+//! * [`current`]: a steady current against depth, as a sampled table.
 //!
 //! And the seams the engine composes the subsystems through, each a trait
 //! with the types it exchanges (docs/ARCHITECTURE.md lists who implements
@@ -35,6 +36,7 @@
 pub mod check;
 pub mod consts;
 pub mod control;
+pub mod current;
 pub mod frame;
 pub mod hydro;
 pub mod lift;
