@@ -2,78 +2,40 @@
 
 use std::path::PathBuf;
 
-/// Everything that can go wrong in an xtask (campaign file, output
-/// directory, reports). A single case that fails to run is not an
-/// `Error`: it is recorded as failed and the campaign goes on.
+/// Everything that can go wrong in an xtask.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// A file could not be read, written or renamed.
+    /// A file could not be read, written or renamed, or a program not
+    /// started.
     #[error("{path}: {source}")]
     Io {
-        /// The file or directory concerned.
+        /// The file, directory or program concerned.
         path: PathBuf,
         /// The operating system's error.
         source: std::io::Error,
     },
-    /// The campaign file is not valid TOML or does not match the format.
-    #[error("{path}: {message}")]
-    CampaignParse {
-        /// The campaign file.
-        path: PathBuf,
-        /// What the TOML parser said (field and value included).
-        message: String,
-    },
-    /// The campaign file parses but a field holds a value outside what is
-    /// allowed.
-    #[error("{path}: field `{field}` = {value}: {allowed}")]
-    CampaignInvalid {
-        /// The campaign file.
-        path: PathBuf,
-        /// The TOML path of the field.
-        field: String,
-        /// The offending value.
-        value: String,
-        /// What is allowed.
-        allowed: String,
-    },
-    /// A command-line argument is malformed.
-    #[error("{0}")]
-    Usage(String),
-    /// An output directory holds results that do not belong to this run.
-    #[error("{path}: {message}")]
-    OutputDir {
-        /// The directory.
-        path: PathBuf,
-        /// What is wrong and what to do.
-        message: String,
-    },
-    /// A stored case record is unreadable or inconsistent.
+    /// A check log line is unreadable.
     #[error("{path}: {message}")]
     Record {
-        /// The record file.
+        /// The log file.
         path: PathBuf,
         /// What is wrong.
         message: String,
     },
-    /// A CSV report could not be written.
-    #[error("{path}: {source}")]
-    Csv {
-        /// The report file.
-        path: PathBuf,
-        /// The CSV writer's error.
-        source: csv::Error,
-    },
-    /// A plot could not be drawn.
-    #[error("{path}: plot: {message}")]
-    Plot {
-        /// The SVG file.
-        path: PathBuf,
-        /// What plotters said.
+    /// A command-line argument is malformed.
+    #[error("{0}")]
+    Usage(String),
+    /// A campaign (`sweep`, `merge`).
+    #[error(transparent)]
+    Campaign(#[from] liftsim_campaign::Error),
+    /// A step of `slurm-e2e` failed.
+    #[error("slurm-e2e: {step}: {message}")]
+    Slurm {
+        /// What it was doing.
+        step: String,
+        /// What went wrong (with the log to look at).
         message: String,
     },
-    /// The worker thread pool could not be built.
-    #[error("thread pool: {0}")]
-    ThreadPool(String),
 }
 
 impl Error {
@@ -82,6 +44,14 @@ impl Error {
         Self::Io {
             path: path.into(),
             source,
+        }
+    }
+
+    /// A failed `slurm-e2e` step.
+    pub fn slurm(step: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::Slurm {
+            step: step.into(),
+            message: message.into(),
         }
     }
 }

@@ -1,9 +1,11 @@
 //! Project automation behind `cargo xtask` (after rust-analyzer's xtask):
-//! sea-state campaigns ([`sweep`]) and the merge of their shards, and
-//! the generated validation report ([`validate`], `docs/validation.md`).
+//! `sweep` and `merge` (the campaign commands of `liftsim-campaign`, the
+//! same as `liftsim sweep` and `liftsim merge`), [`slurm`] (the end-to-end
+//! test of docs/campaigns.md's Slurm recipe on a one-node cluster) and
+//! [`validate`] (the generated validation report, `docs/validation.md`).
 
 pub mod error;
-pub mod sweep;
+pub mod slurm;
 pub mod validate;
 
 pub use error::{Error, Result};

@@ -3,11 +3,10 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Instant;
 
-use clap::{Parser, Subcommand, ValueEnum};
-use xtask::sweep::{self, Shard, SweepOptions};
-use xtask::validate;
+use clap::{Parser, Subcommand};
+use liftsim_campaign::command::{self, MergeArgs, SweepArgs};
+use xtask::{slurm, validate};
 
 const HELP: &str = "\
 cargo xtask <TASK>
@@ -15,10 +14,15 @@ cargo xtask <TASK>
 Tasks:
   sweep CAMPAIGN.toml [--out DIR] [--jobs N] [--shard I/N] [--resume]
         [--quiet] [--keep-timeseries] [--verbose]
-        [--runner sim|process|synthetic] [--liftsim PATH]
-              run a sea-state campaign (docs/campaigns.md)
-  merge [--out DIR] DIR...
+        [--runner sim|process|synthetic] [--liftsim PATH] [--report-case ID]
+              run a sea-state campaign (docs/campaigns.md); the same
+              command as `liftsim sweep`
+  merge [--out DIR] [--campaign CAMPAIGN.toml] DIR...
               join the output directories of a campaign's shards
+              (`liftsim merge`)
+  slurm-e2e [--work DIR] [--keep]
+              run docs/campaigns.md's Slurm array-job recipe on a one-node
+              cluster started here (installs Slurm and munge if missing)
   validate [--out FILE] [--keep-log FILE] [--from-log FILE]
               run the whole test suite and write docs/validation.md
               (every validation check, its tolerance and measured error)
@@ -35,68 +39,14 @@ struct Cli {
     task: Task,
 }
 
-/// Which case runner a sweep uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-enum RunnerKind {
-    /// In-process: crate sim-runner called on the worker threads.
-    Sim,
-    /// The `liftsim` binary, one process per case-seed.
-    Process,
-    /// The synthetic stand-in (tests, performance of the machinery).
-    Synthetic,
-}
-
 #[derive(Debug, Subcommand)]
 enum Task {
-    /// Run a sea-state campaign (docs/campaigns.md).
-    Sweep {
-        /// The campaign file.
-        campaign: PathBuf,
-        /// Output directory [default: out/campaigns/<campaign file stem>].
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Worker threads [default: all cores].
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Run only slice I (0-based) of N, e.g. `--shard 2/8`.
-        #[arg(long, default_value = "0/1")]
-        shard: Shard,
-        /// Skip case-seeds already complete in the output directory.
-        #[arg(long)]
-        resume: bool,
-        /// No progress bar and no summary.
-        #[arg(long)]
-        quiet: bool,
-        /// Keep each run's full output under DIR/timeseries/<case-id>/.
-        #[arg(long)]
-        keep_timeseries: bool,
-        /// Print wall time and peak memory at the end.
-        #[arg(long)]
-        verbose: bool,
-        /// The case runner.
-        #[arg(long, value_enum, default_value = "sim")]
-        runner: RunnerKind,
-        /// With `--runner synthetic`: busy-loop iterations per run (a CPU
-        /// cost for measuring parallel scaling).
-        #[arg(long, default_value_t = 0)]
-        synthetic_spin: u64,
-        /// With `--runner process`: the `liftsim` executable [default: $LIFTSIM, else next to
-        /// this executable, else on the PATH].
-        #[arg(long)]
-        liftsim: Option<PathBuf>,
-    },
-    /// Join the output directories of a campaign's shards.
-    Merge {
-        /// Output directory [default: the first DIR].
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// The shards' output directories.
-        #[arg(required = true)]
-        dirs: Vec<PathBuf>,
-        /// No summary.
-        #[arg(long)]
-        quiet: bool,
-    },
+    /// Run a sea-state campaign (docs/campaigns.md); `liftsim sweep`.
+    Sweep(SweepArgs),
+    /// Join the output directories of a campaign's shards; `liftsim merge`.
+    Merge(MergeArgs),
+    /// Run docs/campaigns.md's Slurm array-job recipe on a one-node cluster.
+    SlurmE2e(slurm::SlurmArgs),
     /// Run the test suite and write docs/validation.md from its checks.
     Validate {
         /// The document [default: docs/validation.md in the workspace].
@@ -109,19 +59,6 @@ enum Task {
         #[arg(long, conflicts_with = "keep_log")]
         from_log: Option<PathBuf>,
     },
-}
-
-fn print_reports(dir: &std::path::Path, r: &sweep::reports::ReportSummary) {
-    println!(
-        "{} case-seed records ({} failed, {} missing) in {}",
-        r.records,
-        r.failed,
-        r.missing,
-        dir.display()
-    );
-    for f in &r.files {
-        println!("  {}", dir.join(f).display());
-    }
 }
 
 fn print_validation(out: &std::path::Path, o: &validate::ValidateOutcome) {
@@ -161,106 +98,18 @@ fn print_validation(out: &std::path::Path, o: &validate::ValidateOutcome) {
 }
 
 fn run(task: Task) -> Result<ExitCode, xtask::Error> {
+    let mut stdout = std::io::stdout().lock();
     match task {
-        Task::Sweep {
-            campaign,
-            out,
-            jobs,
-            shard,
-            resume,
-            quiet,
-            keep_timeseries,
-            verbose,
-            runner,
-            synthetic_spin,
-            liftsim,
-        } => {
-            let start = Instant::now();
-            let stem = campaign
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| "campaign".to_owned());
-            let out = out.unwrap_or_else(|| PathBuf::from("out/campaigns").join(stem));
-            let opts = SweepOptions {
-                campaign: campaign.clone(),
-                out: out.clone(),
-                jobs,
-                shard,
-                resume,
-                quiet,
-                keep_timeseries,
-            };
-            let outcome = match runner {
-                RunnerKind::Synthetic => {
-                    let r = sweep::SyntheticRunner {
-                        spin: synthetic_spin,
-                        ..Default::default()
-                    };
-                    sweep::sweep(&opts, &r)?
-                }
-                RunnerKind::Sim => {
-                    if cfg!(debug_assertions) && !quiet {
-                        eprintln!(
-                            "warning: this xtask is a debug build; the in-process simulator \
-                             runs ~24x slower than in release. For real campaigns use \
-                             `cargo run --release -p xtask -- sweep ...` (or target/release/xtask)."
-                        );
-                    }
-                    let c = sweep::Campaign::load(&campaign)?;
-                    let r = sweep::SimRunner::new(c.file.paths.seed.clone());
-                    sweep::sweep(&opts, &r)?
-                }
-                RunnerKind::Process => {
-                    let c = sweep::Campaign::load(&campaign)?;
-                    let program = liftsim.unwrap_or_else(sweep::ProcessRunner::default_program);
-                    let r = sweep::ProcessRunner::new(program, c.file.paths.seed.clone());
-                    sweep::sweep(&opts, &r)?
-                }
-            };
-            if !quiet {
-                println!(
-                    "shard {}/{}: {} case-seeds, {} run ({} failed), {} already complete",
-                    shard.index,
-                    shard.count,
-                    outcome.shard_units,
-                    outcome.ran,
-                    outcome.failed_now,
-                    outcome.skipped
-                );
-                print_reports(&out, &outcome.reports);
-            }
-            if verbose {
-                let peak = sweep::memory::peak_rss_kib().map_or_else(
-                    || "unknown".to_owned(),
-                    |k| format!("{:.1} MiB", k as f64 / 1024.0),
-                );
-                eprintln!(
-                    "wall time {:.2} s, peak memory (VmHWM) {peak}",
-                    start.elapsed().as_secs_f64()
-                );
-            }
-            Ok(if outcome.reports.failed > 0 {
-                ExitCode::FAILURE
-            } else {
-                ExitCode::SUCCESS
-            })
-        }
-        Task::Merge { out, dirs, quiet } => {
-            let out = match (out, dirs.first()) {
-                (Some(o), _) => o,
-                (None, Some(d)) => d.clone(),
-                (None, None) => return Err(xtask::Error::Usage("merge: no directory".into())),
-            };
-            let m = sweep::merge(&out, &dirs)?;
-            if !quiet {
-                println!("copied {} records", m.copied);
-                print_reports(&out, &m.reports);
-            }
-            Ok(if m.reports.failed > 0 || m.reports.missing > 0 {
-                ExitCode::FAILURE
-            } else {
-                ExitCode::SUCCESS
-            })
+        Task::Sweep(args) => Ok(ExitCode::from(
+            command::sweep(&args, &mut stdout)?.exit_code(),
+        )),
+        Task::Merge(args) => Ok(ExitCode::from(
+            command::merge(&args, &mut stdout)?.exit_code(),
+        )),
+        Task::SlurmE2e(args) => {
+            let report = slurm::run(&args)?;
+            println!("{report}");
+            Ok(ExitCode::SUCCESS)
         }
         Task::Validate {
             out,
@@ -292,7 +141,7 @@ fn main() -> ExitCode {
             print!("{HELP}");
             return ExitCode::SUCCESS;
         }
-        Some("sweep" | "merge" | "validate") => {}
+        Some("sweep" | "merge" | "slurm-e2e" | "validate") => {}
         Some(other) => {
             eprintln!("error: unknown task `{other}`\n\n{HELP}");
             return ExitCode::from(2);

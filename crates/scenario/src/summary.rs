@@ -1,6 +1,6 @@
 //! `summary.json`: the metrics, the timing, and the resolved scenario.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use liftsim_core::lift::LiftModel;
 use sim_runner::metrics::Metrics;
@@ -55,21 +55,27 @@ pub struct Summary {
 
 /// A compensator's properties at its balance point, for `summary.json`
 /// and `liftsim check`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CompensatorSummary {
     /// Natural period of the payload in air on the gas spring linearised
     /// at the balance stroke, s (`null` for an active-only cylinder).
+    #[serde(deserialize_with = "sim_runner::nan_as_null::read")]
     pub compensator_natural_period_s: f64,
     /// The same fully submerged, with the payload's heave added mass, s.
+    #[serde(deserialize_with = "sim_runner::nan_as_null::read")]
     pub compensator_natural_period_submerged_s: f64,
     /// Gas pressure at the balance stroke, Pa.
+    #[serde(deserialize_with = "sim_runner::nan_as_null::read")]
     pub compensator_balance_pressure_pa: f64,
     /// Gas pressure at zero stroke (the pre-charge), Pa.
+    #[serde(deserialize_with = "sim_runner::nan_as_null::read")]
     pub compensator_precharge_pa: f64,
     /// Static stroke under the weight in air, m.
+    #[serde(deserialize_with = "sim_runner::nan_as_null::read")]
     pub compensator_static_stroke_in_air_m: f64,
     /// Static stroke under the submerged weight before re-balancing, m:
     /// the splash zone shifts it by `(W_air - W_sub) / k`.
+    #[serde(deserialize_with = "sim_runner::nan_as_null::read")]
     pub compensator_static_stroke_submerged_m: f64,
 }
 

@@ -11,26 +11,32 @@
 //! * for a hybrid, the active cylinder's energy `integral |P| dt` and its
 //!   largest `|P|` (the measure `control`'s actuator usage takes).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::sample::Sample;
 
 /// The compensator's metrics.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CompensatorMetrics {
     /// Smallest stroke, m.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub compensator_min_stroke_m: f64,
     /// Largest stroke, m.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub compensator_max_stroke_m: f64,
     /// Largest less smallest stroke, m.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub compensator_stroke_used_m: f64,
     /// Number of entries onto an end stop.
     pub compensator_end_stop_hits: u64,
     /// Smallest gas pressure, Pa.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub compensator_min_gas_pressure_pa: f64,
     /// Largest gas pressure, Pa.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub compensator_max_gas_pressure_pa: f64,
     /// Energy dissipated by damping, friction and end stops, J.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub compensator_energy_dissipated_j: f64,
     /// Energy of the active cylinder, `integral |P| dt`, J (`None` when
     /// passive).

@@ -10,6 +10,7 @@
 //! * [`recorder`]: the decimating sample buffer.
 //! * [`metrics`]: the summary metrics from the samples.
 //! * [`compensator_metrics`]: those of a compensator in the load path.
+//! * [`nan_as_null`]: reading back the `null` JSON writes for NaN.
 //! * [`error`]: the crate's error enum, wrapping every subsystem crate's
 //!   error with `#[from]`.
 
@@ -17,6 +18,7 @@ pub mod compensator_metrics;
 pub mod engine;
 pub mod error;
 pub mod metrics;
+pub mod nan_as_null;
 pub mod operation;
 pub mod recorder;
 pub mod reference;

@@ -39,7 +39,7 @@
 //!   0), interpolated linearly between the bracketing samples; positive =
 //!   closing. `None` when it never lands.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::compensator_metrics::{CompensatorAccumulator, CompensatorMetrics};
 use crate::sample::Sample;
@@ -92,23 +92,28 @@ pub struct MetricsConfig {
 }
 
 /// Every metric of `summary.json` that comes from the samples.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// Samples folded.
     pub samples: u64,
     /// Largest wire tension, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_wire_tension_n: f64,
     /// Smallest wire tension, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub min_wire_tension_n: f64,
     /// Mean wire tension, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub mean_wire_tension_n: f64,
     /// Standard deviation of the wire tension, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub std_wire_tension_n: f64,
     /// Number of slack events.
     pub slack_events: u64,
     /// Largest snap load, N (`None` without slack events).
     pub max_snap_load_n: Option<f64>,
     /// Largest |hydro_force_up_n|, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_abs_hydro_force_n: f64,
     /// Largest |hydro_force_up_n| with the payload partly submerged, N
     /// (`None` if it never was).
@@ -116,6 +121,7 @@ pub struct Metrics {
     /// DNV-RP-H103 slack-sling check (`min_wire_tension_n >= 0.1 m g`).
     pub dnv_slack_sling_ok: bool,
     /// RMS of the tip's vertical motion about its mean, m.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub tip_heave_rms_m: f64,
     /// RMS of the payload's vertical motion relative to the reference, m
     /// (`None` if the window holds no sample).
@@ -126,10 +132,13 @@ pub struct Metrics {
     /// does not move).
     pub compensation_efficiency: Option<f64>,
     /// Largest |winch_speed_m_s|, m/s.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_winch_speed_m_s: f64,
     /// Largest |winch_accel_m_s2|, m/s^2.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_winch_accel_m_s2: f64,
     /// Largest |winch_power_w|, W.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_winch_power_w: f64,
     /// Number of entries into winch saturation.
     pub saturation_events: u64,

@@ -108,7 +108,7 @@ pub fn validate(opts: &ValidateOptions) -> Result<ValidateOutcome> {
             suite_passed,
         };
         let text = render(&header, &checks, &not_evaluated);
-        crate::sweep::store::write_atomic(&opts.out, text.as_bytes())?;
+        liftsim_campaign::store::write_atomic(&opts.out, text.as_bytes())?;
     }
     Ok(ValidateOutcome {
         suite_passed,

@@ -2,6 +2,4 @@
 //! per topic (one link instead of one per file).
 
 mod cli;
-mod sim_runner;
-mod sweep;
 mod validation_doc;

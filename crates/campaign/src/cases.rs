@@ -7,7 +7,7 @@
 //! period outer and Hs inner). Case `i` of that order has index `i`; a
 //! unit is (case, seed index), numbered case-major.
 
-use super::campaign::{Campaign, Grid};
+use crate::campaign::{Campaign, Grid};
 
 /// Report columns that no generic axis may be named.
 pub const RESERVED_COLUMNS: &[&str] = &[
@@ -413,6 +413,18 @@ impl Plan {
             cw = self.case_digits,
             sw = self.seed_digits
         )
+    }
+
+    /// The unit of an id written by [`Plan::unit_id`], `None` for any
+    /// other text.
+    pub fn parse_unit_id(&self, id: &str) -> Option<Unit> {
+        let (c, s) = id.strip_prefix('c')?.split_once("-s")?;
+        let u = Unit {
+            case: c.parse().ok()?,
+            seed_index: s.parse().ok()?,
+        };
+        (u.case < self.cases.len() && u.seed_index < self.seeds.len() && self.unit_id(u) == id)
+            .then_some(u)
     }
 
     /// The units of shard `shard` (see [`Shard`]), in unit order.

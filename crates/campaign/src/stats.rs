@@ -187,7 +187,7 @@ mod tests {
             let se_mu = 1.053 * beta / (n as f64).sqrt();
             let se_beta = 0.780 * beta / (n as f64).sqrt();
             liftsim_validation::check!(
-                id: "xtask.stats.gumbel_mle_location",
+                id: "campaign.stats.gumbel_mle_location",
                 what: "Gumbel MLE location of 3 seeded samples of 4000 (mu 250 kN, beta 12 kN)",
                 reference: "analytic: the generating distribution, in asymptotic standard errors 1.053 beta / sqrt n",
                 unit: "standard errors",
@@ -196,7 +196,7 @@ mod tests {
                 "{g:?}"
             );
             liftsim_validation::check!(
-                id: "xtask.stats.gumbel_mle_scale",
+                id: "campaign.stats.gumbel_mle_scale",
                 what: "Gumbel MLE scale of the same samples",
                 reference: "analytic: the generating distribution, in asymptotic standard errors 0.780 beta / sqrt n",
                 unit: "standard errors",
@@ -219,7 +219,7 @@ mod tests {
         let s1: f64 = z.iter().map(|z| (-z).exp()).sum();
         let s2: f64 = z.iter().map(|z| z * (1.0 - (-z).exp())).sum();
         liftsim_validation::check!(
-            id: "xtask.stats.gumbel_likelihood_equations",
+            id: "campaign.stats.gumbel_likelihood_equations",
             what: "likelihood equations at the fitted Gumbel (n = 20)",
             reference: "analytic: sum exp(-z) = n and sum z (1 - exp(-z)) = n at the MLE",
             unit: "-",

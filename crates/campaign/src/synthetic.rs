@@ -12,10 +12,12 @@
 
 use std::path::Path;
 
-use serde_json::{Value, json};
+use sim_runner::metrics::Metrics;
 
-use super::cases::splitmix64;
-use super::runner::{CaseRunner, Summary};
+use crate::cases::splitmix64;
+use crate::metrics::RunMetrics;
+use crate::runner::CaseRunner;
+use crate::timeseries::TimeSeries;
 
 /// Static weight of the synthetic payload, N (21 000 kg x 9.81 m/s^2).
 pub const WEIGHT_N: f64 = 206_010.0;
@@ -77,13 +79,19 @@ impl SyntheticRunner {
     }
 }
 
-impl CaseRunner for SyntheticRunner {
-    fn run(
-        &self,
-        _base: &Path,
-        overrides: &[(String, String)],
-        seed: u64,
-    ) -> Result<Summary, String> {
+/// The synthetic model's inputs of one case-seed.
+struct Draw {
+    hs: f64,
+    tp: f64,
+    /// The mode factor `f`.
+    f: f64,
+    deck: bool,
+    g: f64,
+    g2: f64,
+}
+
+impl SyntheticRunner {
+    fn draw(&self, overrides: &[(String, String)], seed: u64) -> Result<Draw, String> {
         let num = |path: &str, default: f64| -> Result<f64, String> {
             match Self::value(overrides, path) {
                 None => Ok(default),
@@ -115,47 +123,79 @@ impl CaseRunner for SyntheticRunner {
             "heave" => 0.2,
             _ => 1.0,
         };
+        let h = hash(overrides, &self.mode_path, seed);
+        Ok(Draw {
+            hs,
+            tp,
+            f,
+            deck: mode == "deck",
+            g: -(-unit_interval(h).ln()).ln(),
+            g2: -(-unit_interval(splitmix64(h)).ln()).ln(),
+        })
+    }
+}
+
+impl CaseRunner for SyntheticRunner {
+    fn run(
+        &self,
+        _base: &Path,
+        overrides: &[(String, String)],
+        seed: u64,
+    ) -> Result<RunMetrics, String> {
+        let Draw {
+            hs,
+            tp,
+            f,
+            deck,
+            g,
+            g2,
+        } = self.draw(overrides, seed)?;
         let mut acc = 0u64;
         for i in 0..self.spin {
             acc = std::hint::black_box(splitmix64(acc ^ i));
         }
         std::hint::black_box(acc);
-        let h = hash(overrides, &self.mode_path, seed);
-        let g = -(-unit_interval(h).ln()).ln();
-        let g2 = -(-unit_interval(splitmix64(h)).ln()).ln();
         let steepness = 2.0 * std::f64::consts::PI / tp;
         let d = hs * f * (1.0 + 0.15 * g) * (0.5 + 0.5 * steepness);
         let max_t = WEIGHT_N * (1.0 + 0.25 * d);
         let min_t = WEIGHT_N * (1.0 - 0.25 * d);
         let slack = if min_t < 0.0 {
-            (1.0 + (-min_t / WEIGHT_N * 10.0)).floor()
+            (1.0 + (-min_t / WEIGHT_N * 10.0)).floor() as u64
         } else {
-            0.0
+            0
         };
         let speed = 0.3 + (1.0 - f) * hs * steepness * 0.5 * (1.0 + 0.1 * g2);
-        let landing = if mode == "deck" {
-            Value::from(0.1 * hs * (1.0 + 0.1 * g2))
-        } else {
-            Value::Null
-        };
-        let m = json!({
-            "max_wire_tension_n": max_t,
-            "min_wire_tension_n": min_t.max(0.0),
-            "slack_events": slack,
-            "max_snap_load_n": if slack > 0.0 { max_t * 1.5 } else { 0.0 },
-            "splash_zone_max_abs_hydro_force_n": 0.12 * WEIGHT_N * hs * f * (1.0 + 0.15 * g2),
-            "dnv_slack_sling_ok": 0.12 * hs * f * (1.0 + 0.15 * g2) < 0.9,
-            "compensation_efficiency": 1.0 - f,
-            "max_winch_speed_m_s": speed,
-            "max_winch_power_w": speed * max_t,
-            "landing_relative_velocity_m_s": landing,
-            "safe_working_load_n": 2.0 * WEIGHT_N,
-            "wall_seconds": 0.001,
-        });
-        match m {
-            Value::Object(m) => Ok(m),
-            _ => Err("internal: synthetic summary is not an object".to_owned()),
-        }
+        let splash = 0.12 * WEIGHT_N * hs * f * (1.0 + 0.15 * g2);
+        let residual = 0.25 * hs * f * (1.0 + 0.1 * g2);
+        Ok(RunMetrics {
+            metrics: Metrics {
+                samples: 2001,
+                max_wire_tension_n: max_t,
+                min_wire_tension_n: min_t.max(0.0),
+                mean_wire_tension_n: WEIGHT_N,
+                std_wire_tension_n: 0.25 * d * WEIGHT_N / std::f64::consts::SQRT_2,
+                slack_events: slack,
+                max_snap_load_n: (slack > 0).then_some(max_t * 1.5),
+                max_abs_hydro_force_n: splash,
+                splash_zone_max_abs_hydro_force_n: Some(splash),
+                dnv_slack_sling_ok: 0.12 * hs * f * (1.0 + 0.15 * g2) < 0.9,
+                tip_heave_rms_m: 0.25 * hs,
+                payload_residual_rms_m: Some(residual),
+                payload_residual_window: "synthetic".to_owned(),
+                compensation_efficiency: Some(1.0 - f),
+                max_winch_speed_m_s: speed,
+                max_winch_accel_m_s2: speed * steepness,
+                max_winch_power_w: speed * max_t,
+                saturation_events: 0,
+                landing_relative_velocity_m_s: deck.then_some(0.1 * hs * (1.0 + 0.1 * g2)),
+                compensator: None,
+            },
+            sim_seconds: 100.0,
+            wall_seconds: Some(0.001),
+            realtime_factor: Some(1e5),
+            compensator: None,
+            safe_working_load_n: Some(2.0 * WEIGHT_N),
+        })
     }
 
     fn run_keeping_output(
@@ -164,12 +204,60 @@ impl CaseRunner for SyntheticRunner {
         overrides: &[(String, String)],
         seed: u64,
         keep_dir: &Path,
-    ) -> Result<Summary, String> {
+    ) -> Result<RunMetrics, String> {
         let m = self.run(base, overrides, seed)?;
         let ts = keep_dir.join("timeseries.csv");
         std::fs::write(&ts, "t_s,wire_tension_n\n0,206010\n")
             .map_err(|e| format!("{}: {e}", ts.display()))?;
         Ok(m)
+    }
+
+    /// 100 s at 0.05 s: the tension oscillating at the peak period between
+    /// the run's extremes, the other columns in proportion.
+    fn time_series(
+        &self,
+        base: &Path,
+        overrides: &[(String, String)],
+        seed: u64,
+    ) -> Result<TimeSeries, String> {
+        let m = self.run(base, overrides, seed)?;
+        let Draw { tp, hs, f, .. } = self.draw(overrides, seed)?;
+        let w = 2.0 * std::f64::consts::PI / tp;
+        let t_s: Vec<f64> = (0..2001).map(|i| i as f64 * 0.05).collect();
+        let amp = 0.5 * (m.metrics.max_wire_tension_n - m.metrics.min_wire_tension_n);
+        let mid = 0.5 * (m.metrics.max_wire_tension_n + m.metrics.min_wire_tension_n);
+        let col = |g: &dyn Fn(f64) -> f64| t_s.iter().map(|t| g(*t)).collect::<Vec<f64>>();
+        let columns = vec![
+            (
+                "wire_tension_n".to_owned(),
+                col(&|t| mid + amp * (w * t).sin()),
+            ),
+            (
+                "hydro_force_up_n".to_owned(),
+                col(&|t| 0.1 * amp * (w * t).cos()),
+            ),
+            (
+                "payload_to_surface_m".to_owned(),
+                col(&|t| 5.0 - 0.1 * t + 0.25 * hs * f * (w * t).sin()),
+            ),
+            (
+                "reference_payload_to_surface_m".to_owned(),
+                col(&|t| 5.0 - 0.1 * t),
+            ),
+            (
+                "wave_at_payload_up_m".to_owned(),
+                col(&|t| 0.5 * hs * (w * t + 0.3).sin()),
+            ),
+            (
+                "winch_speed_m_s".to_owned(),
+                col(&|t| m.metrics.max_winch_speed_m_s * (w * t).cos()),
+            ),
+            (
+                "winch_power_w".to_owned(),
+                col(&|t| m.metrics.max_winch_power_w * (w * t).cos() * (w * t).sin().abs()),
+            ),
+        ];
+        Ok(TimeSeries { t_s, columns })
     }
 }
 
@@ -185,7 +273,7 @@ mod tests {
         let b = r.run(Path::new("b"), &o, 1).unwrap();
         let c = r.run(Path::new("b"), &o, 2).unwrap();
         assert_eq!(a, b);
-        assert_ne!(a["max_wire_tension_n"], c["max_wire_tension_n"]);
+        assert_ne!(a.metrics.max_wire_tension_n, c.metrics.max_wire_tension_n);
     }
 
     #[test]
@@ -200,9 +288,9 @@ mod tests {
                 ],
                 7,
             )
-            .unwrap()["max_wire_tension_n"]
-                .as_f64()
-                .unwrap()
+            .unwrap()
+            .metrics
+            .max_wire_tension_n
         };
         // Same seed and sea state: same draw, so only the mode factor differs.
         assert!(run("heave") < run("none"));

@@ -1,14 +1,14 @@
 //! Operability criteria applied to one run's summary.
 
-use serde_json::{Map, Value};
-
-use super::campaign::{Criteria, TensionLimit};
+use crate::campaign::{Criteria, TensionLimit};
+use crate::metrics::{Metric, RunMetrics};
 
 /// The verdict on one run: whether it passes, and the name of every
 /// criterion it fails (`slack`, `dnv_slack_sling`, `max_tension`,
 /// `landing_velocity`, `winch_speed`, `winch_power`, `metric:<key>`,
-/// `failed_run`). A criterion whose metric is missing or of the wrong type
-/// fails with `missing:<key>`.
+/// `failed_run`). A criterion whose metric is absent or not finite (a
+/// compensator metric of a run without one, say) fails with
+/// `missing:<key>`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Verdict {
     /// True when no criterion failed.
@@ -17,74 +17,73 @@ pub struct Verdict {
     pub reasons: Vec<String>,
 }
 
-fn number(m: &Map<String, Value>, key: &str) -> Result<f64, String> {
-    m.get(key)
-        .and_then(Value::as_f64)
-        .ok_or_else(|| format!("missing:{key}"))
+/// A metric's number, or the `missing:<key>` reason.
+fn number(m: &RunMetrics, metric: Metric) -> Result<f64, String> {
+    m.get(metric)
+        .number()
+        .ok_or_else(|| format!("missing:{metric}"))
 }
 
-/// Applies the criteria to a completed run's summary.
-pub fn judge(c: &Criteria, m: &Map<String, Value>) -> Verdict {
+/// Applies the criteria to a completed run's metrics.
+pub fn judge(c: &Criteria, m: &RunMetrics) -> Verdict {
     let mut reasons = Vec::new();
-    let at_most = |reasons: &mut Vec<String>, name: &str, key: &str, limit: Option<f64>| {
+    let at_most = |reasons: &mut Vec<String>, name: &str, metric: Metric, limit: Option<f64>| {
         if let Some(limit) = limit {
-            match number(m, key) {
+            match number(m, metric) {
                 Ok(v) if v <= limit => {}
                 Ok(_) => reasons.push(name.to_owned()),
                 Err(e) => reasons.push(e),
             }
         }
     };
-    if c.no_slack {
-        at_most(&mut reasons, "slack", "slack_events", Some(0.0));
+    if c.no_slack && m.metrics.slack_events > 0 {
+        reasons.push("slack".to_owned());
     }
-    if c.dnv_slack_sling {
-        match m.get("dnv_slack_sling_ok").and_then(Value::as_bool) {
-            Some(true) => {}
-            Some(false) => reasons.push("dnv_slack_sling".to_owned()),
-            None => reasons.push("missing:dnv_slack_sling_ok".to_owned()),
-        }
+    if c.dnv_slack_sling && !m.metrics.dnv_slack_sling_ok {
+        reasons.push("dnv_slack_sling".to_owned());
     }
     match &c.max_tension_n {
         Some(TensionLimit::Newton(limit)) => {
             at_most(
                 &mut reasons,
                 "max_tension",
-                "max_wire_tension_n",
+                Metric::MaxWireTensionN,
                 Some(*limit),
             );
         }
-        Some(TensionLimit::Named(_)) => match number(m, "safe_working_load_n") {
-            Ok(swl) => at_most(&mut reasons, "max_tension", "max_wire_tension_n", Some(swl)),
+        Some(TensionLimit::Named(_)) => match number(m, Metric::SafeWorkingLoadN) {
+            Ok(swl) => at_most(
+                &mut reasons,
+                "max_tension",
+                Metric::MaxWireTensionN,
+                Some(swl),
+            ),
             Err(e) => reasons.push(e),
         },
         None => {}
     }
     if let Some(limit) = c.landing_velocity_m_s {
-        // Null (or absent): no landing in this operation, nothing to judge.
-        match m.get("landing_relative_velocity_m_s") {
-            None | Some(Value::Null) => {}
-            Some(v) => match v.as_f64() {
-                Some(x) if x.abs() <= limit => {}
-                Some(_) => reasons.push("landing_velocity".to_owned()),
-                None => reasons.push("missing:landing_relative_velocity_m_s".to_owned()),
-            },
+        // None (or not finite): no landing in this operation, nothing to judge.
+        if let Some(v) = m.get(Metric::LandingRelativeVelocityMS).number()
+            && v.abs() > limit
+        {
+            reasons.push("landing_velocity".to_owned());
         }
     }
     at_most(
         &mut reasons,
         "winch_speed",
-        "max_winch_speed_m_s",
+        Metric::MaxWinchSpeedMS,
         c.max_winch_speed_m_s,
     );
     at_most(
         &mut reasons,
         "winch_power",
-        "max_winch_power_w",
+        Metric::MaxWinchPowerW,
         c.max_winch_power_w,
     );
     for lim in &c.metric {
-        match number(m, &lim.metric) {
+        match number(m, lim.metric) {
             Ok(v) => {
                 if lim.max.is_some_and(|x| v > x) || lim.min.is_some_and(|x| v < x) {
                     reasons.push(format!("metric:{}", lim.metric));
@@ -112,15 +111,14 @@ pub fn operable(passed: usize, total: usize, fraction: f64) -> bool {
 
 #[cfg(test)]
 mod tests {
-    use super::super::campaign::MetricLimit;
     use super::*;
-    use serde_json::json;
+    use crate::campaign::MetricLimit;
+    use crate::runner::CaseRunner;
 
-    fn obj(v: Value) -> Map<String, Value> {
-        match v {
-            Value::Object(m) => m,
-            _ => unreachable!(),
-        }
+    fn run() -> RunMetrics {
+        crate::synthetic::SyntheticRunner::default()
+            .run(std::path::Path::new("b"), &[], 1)
+            .unwrap()
     }
 
     #[test]
@@ -134,21 +132,32 @@ mod tests {
             max_winch_power_w: Some(1e6),
             pass_fraction: 1.0,
             metric: vec![MetricLimit {
-                metric: "max_snap_load_n".into(),
+                metric: Metric::MaxSnapLoadN,
                 max: Some(10.0),
                 min: None,
             }],
         };
-        let good = json!({"slack_events": 0, "dnv_slack_sling_ok": true,
-            "max_wire_tension_n": 100.0, "safe_working_load_n": 100.0,
-            "landing_relative_velocity_m_s": null, "max_winch_speed_m_s": 2.0,
-            "max_winch_power_w": 1e6, "max_snap_load_n": 0.0});
-        assert_eq!(judge(&c, &obj(good.clone())).reasons, Vec::<String>::new());
-        let bad = json!({"slack_events": 1, "dnv_slack_sling_ok": false,
-            "max_wire_tension_n": 100.5, "safe_working_load_n": 100.0,
-            "landing_relative_velocity_m_s": -0.6, "max_winch_speed_m_s": 2.01,
-            "max_winch_power_w": 1.1e6, "max_snap_load_n": 11.0});
-        let v = judge(&c, &obj(bad));
+        let mut good = run();
+        let g = &mut good.metrics;
+        g.slack_events = 0;
+        g.dnv_slack_sling_ok = true;
+        g.max_wire_tension_n = 100.0;
+        g.landing_relative_velocity_m_s = None;
+        g.max_winch_speed_m_s = 2.0;
+        g.max_winch_power_w = 1e6;
+        g.max_snap_load_n = Some(0.0);
+        good.safe_working_load_n = Some(100.0);
+        assert_eq!(judge(&c, &good).reasons, Vec::<String>::new());
+        let mut bad = good.clone();
+        let b = &mut bad.metrics;
+        b.slack_events = 1;
+        b.dnv_slack_sling_ok = false;
+        b.max_wire_tension_n = 100.5;
+        b.landing_relative_velocity_m_s = Some(-0.6);
+        b.max_winch_speed_m_s = 2.01;
+        b.max_winch_power_w = 1.1e6;
+        b.max_snap_load_n = Some(11.0);
+        let v = judge(&c, &bad);
         assert!(!v.pass);
         assert_eq!(
             v.reasons,
@@ -162,14 +171,23 @@ mod tests {
                 "metric:max_snap_load_n"
             ]
         );
-        let mut missing = obj(good);
-        missing.remove("max_winch_power_w");
-        assert_eq!(judge(&c, &missing).reasons, ["missing:max_winch_power_w"]);
+        let mut missing = good.clone();
+        missing.metrics.max_winch_power_w = f64::NAN;
+        missing.metrics.max_snap_load_n = None;
+        missing.safe_working_load_n = None;
+        assert_eq!(
+            judge(&c, &missing).reasons,
+            [
+                "missing:safe_working_load_n",
+                "missing:max_winch_power_w",
+                "missing:max_snap_load_n"
+            ]
+        );
     }
 
     #[test]
     fn no_criteria_passes_everything() {
-        assert!(judge(&Criteria::default(), &Map::new()).pass);
+        assert!(judge(&Criteria::default(), &run()).pass);
     }
 
     #[test]

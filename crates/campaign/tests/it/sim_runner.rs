@@ -6,12 +6,13 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use xtask::sweep::{CaseRunner, Shard, SimRunner, SweepOptions, merge, sweep};
+use liftsim_campaign::reports::ReportOptions;
+use liftsim_campaign::{CaseRunner, Shard, SimRunner, SweepOptions, merge, sweep};
 
 /// The bundled SS5 scenario of the thesis campaign.
 fn base_scenario() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../data/scenarios/thesis-ss5.toml")
+        .join("../../data/scenarios/thesis-ss5.toml")
         .canonicalize()
         .unwrap()
 }
@@ -63,6 +64,7 @@ fn opts(campaign: &Path, out: &Path, jobs: usize) -> SweepOptions {
         resume: false,
         quiet: true,
         keep_timeseries: false,
+        report: ReportOptions::default(),
     }
 }
 
@@ -118,7 +120,7 @@ fn real_runs_are_bitwise_identical_across_jobs_and_shards() {
         sweep(&o, &runner).unwrap();
     }
     let merged = d.path().join("merged");
-    merge(&merged, &shards).unwrap();
+    merge(&merged, &shards, None, &runner, &ReportOptions::default()).unwrap();
     assert_eq!(rep1, reports(&merged), "sharded + merged differs");
 
     // The rows are real runs: distinct seeds give distinct maxima, and no
@@ -164,18 +166,17 @@ fn overrides_reach_the_run_and_a_bad_value_is_a_failed_case() {
     };
     let m = runner.run(&base, &set("2.0"), 3).unwrap();
     // 5 s at the scenario's 0.005 s step: 1001 samples from t = 0.
-    assert_eq!(m["sim_seconds"], 5.0);
-    assert_eq!(m["samples"], 1001);
-    assert!(!m.contains_key("scenario"));
+    assert_eq!(m.sim_seconds, 5.0);
+    assert_eq!(m.metrics.samples, 1001);
     // The seed reaches the wave field: a different realisation.
     let m2 = runner.run(&base, &set("2.0"), 4).unwrap();
-    assert_ne!(m["max_wire_tension_n"], m2["max_wire_tension_n"]);
+    assert_ne!(m.metrics.max_wire_tension_n, m2.metrics.max_wire_tension_n);
     // The same inputs: bitwise the same summary (timings aside).
     let mut a = runner.run(&base, &set("2.0"), 3).unwrap();
     let mut b = m.clone();
-    for k in ["wall_seconds", "realtime_factor"] {
-        a.remove(k);
-        b.remove(k);
+    for m in [&mut a, &mut b] {
+        m.wall_seconds = None;
+        m.realtime_factor = None;
     }
     assert_eq!(a, b);
     // A wire safe working load in the scenario becomes the metric the
@@ -183,7 +184,7 @@ fn overrides_reach_the_run_and_a_bad_value_is_a_failed_case() {
     let mut o = set("2.0");
     o.push(("wire.swl_n".to_owned(), "400000.0".to_owned()));
     let m = runner.run(&base, &o, 3).unwrap();
-    assert_eq!(m["safe_working_load_n"], 400_000.0);
+    assert_eq!(m.safe_working_load_n, Some(400_000.0));
 
     let e = runner.run(&base, &set("-1.0"), 3).unwrap_err();
     assert!(e.contains("hs_m"), "{e}");
@@ -227,6 +228,6 @@ fn keep_timeseries_writes_the_runs_files() {
     assert_eq!(ts.lines().count(), 1 + 41);
     let json: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.path().join("summary.json")).unwrap()).unwrap();
-    assert_eq!(json["max_wire_tension_n"], m["max_wire_tension_n"]);
+    assert_eq!(json["max_wire_tension_n"], m.metrics.max_wire_tension_n);
     assert!(!dir.path().join("plots").exists());
 }

@@ -10,15 +10,15 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 
-use super::campaign::{Campaign, CampaignFile};
-use super::cases::{Plan, Shard, Unit};
-use super::reports::{ReportSummary, write_reports};
-use super::runner::CaseRunner;
-use super::store::{
-    CaseRecord, Status, campaign_copy, cases_dir, create_dir, read_campaign_copy, read_record,
-    write_atomic, write_record,
-};
+use crate::campaign::{Campaign, CampaignFile};
+use crate::cases::{Plan, Shard, Unit};
 use crate::error::{Error, Result};
+use crate::reports::{ReportOptions, ReportSummary, write_reports};
+use crate::runner::CaseRunner;
+use crate::store::{
+    CaseRecord, Status, campaign_copy, cases_dir, create_dir, read_campaign_copy, read_record,
+    remove_stale_temporaries, write_atomic, write_record,
+};
 
 /// Options of `cargo xtask sweep`.
 #[derive(Debug, Clone)]
@@ -37,6 +37,41 @@ pub struct SweepOptions {
     pub quiet: bool,
     /// Keep each run's full output in `out/timeseries/<case-id>/`.
     pub keep_timeseries: bool,
+    /// What `report.html` shows.
+    pub report: ReportOptions,
+}
+
+impl SweepOptions {
+    /// Options for the whole campaign into `out`: all cores, no resume,
+    /// quiet, nothing kept, the default report.
+    pub fn new(campaign: impl Into<PathBuf>, out: impl Into<PathBuf>) -> Self {
+        Self {
+            campaign: campaign.into(),
+            out: out.into(),
+            jobs: None,
+            shard: Shard::ALL,
+            resume: false,
+            quiet: true,
+            keep_timeseries: false,
+            report: ReportOptions::default(),
+        }
+    }
+}
+
+/// Checks the report's case-seed ids against the plan.
+pub fn check_series_ids(plan: &Plan, report: &ReportOptions) -> Result<()> {
+    match report
+        .series
+        .iter()
+        .find(|id| plan.parse_unit_id(id).is_none())
+    {
+        Some(id) => Err(Error::Usage(format!(
+            "--report-case {id}: not a case-seed of this campaign (ids run from {} to {})",
+            plan.unit_id(plan.unit(0)),
+            plan.unit_id(plan.unit(plan.n_units().saturating_sub(1)))
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// What a sweep did.
@@ -83,6 +118,8 @@ fn prepare_out_dir(out: &Path, campaign: &Campaign, resume: bool) -> Result<()> 
                         .to_owned(),
                 });
             }
+            // Records a killed sweep was writing: rerun below.
+            remove_stale_temporaries(out)?;
         }
         None => {
             let has_records = std::fs::read_dir(cases_dir(out))
@@ -142,12 +179,12 @@ fn run_unit(
     .unwrap_or_else(|p| Err(format!("panic: {}", panic_message(p.as_ref()))));
     let (status, metrics, error) = match result {
         Ok(mut m) => {
-            for k in &campaign.file.drop_metrics {
-                m.remove(k);
+            for t in &campaign.file.drop_metrics {
+                m.drop_timing(*t);
             }
-            (Status::Ok, m, None)
+            (Status::Ok, Some(m), None)
         }
-        Err(e) => (Status::Failed, Default::default(), Some(e)),
+        Err(e) => (Status::Failed, None, Some(e)),
     };
     CaseRecord {
         case_id,
@@ -180,6 +217,7 @@ pub fn sweep(opts: &SweepOptions, runner: &dyn CaseRunner) -> Result<SweepOutcom
             allowed: format!("an existing scenario file ({} not found)", base.display()),
         });
     }
+    check_series_ids(&plan, &opts.report)?;
     prepare_out_dir(&opts.out, &campaign, opts.resume)?;
 
     let units = plan.shard_units(opts.shard);
@@ -238,7 +276,7 @@ pub fn sweep(opts: &SweepOptions, runner: &dyn CaseRunner) -> Result<SweepOutcom
     if let Some(e) = write_error.into_inner().ok().flatten() {
         return Err(e);
     }
-    let reports = write_reports(&opts.out, &campaign, &plan)?;
+    let reports = write_reports(&opts.out, &campaign, &plan, runner, &opts.report)?;
     Ok(SweepOutcome {
         shard_units: units.len(),
         ran: todo.len(),

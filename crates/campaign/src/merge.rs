@@ -1,16 +1,17 @@
-//! `cargo xtask merge`: joins the output directories of the shards of
+//! `liftsim merge` (and `cargo xtask merge`): joins the output directories of the shards of
 //! one campaign into one directory with the same files a single run
 //! writes.
 
 use std::path::{Path, PathBuf};
 
-use super::campaign::{Campaign, CampaignFile};
-use super::cases::Plan;
-use super::reports::{ReportSummary, write_reports};
-use super::store::{
+use crate::campaign::{Campaign, CampaignFile};
+use crate::cases::Plan;
+use crate::error::{Error, Result};
+use crate::reports::{ReportOptions, ReportSummary, write_reports};
+use crate::runner::CaseRunner;
+use crate::store::{
     campaign_copy, cases_dir, create_dir, read_campaign_copy, record_path, write_atomic,
 };
-use crate::error::{Error, Result};
 
 /// What a merge did.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,10 +30,27 @@ fn same_dir(a: &Path, b: &Path) -> bool {
     }
 }
 
+/// The campaign text of a sweep output directory (its `campaign.toml`).
+pub fn campaign_text(dir: &Path) -> Result<String> {
+    read_campaign_copy(dir)?.ok_or_else(|| Error::OutputDir {
+        path: dir.to_owned(),
+        message: "no campaign.toml: not a sweep output directory".to_owned(),
+    })
+}
+
 /// Merges the shard directories `dirs` into `out` (which may be one of
 /// them). All must hold the same campaign; a case-seed present in
-/// several must be identical in each.
-pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<MergeOutcome> {
+/// several must be identical in each. `campaign_file`, when given, is the
+/// campaign file itself (it must be the same campaign): the report's time
+/// series need its base scenario, which the copies cannot locate.
+/// `runner` reruns the report's case-seeds.
+pub fn merge(
+    out: &Path,
+    dirs: &[PathBuf],
+    campaign_file: Option<&Path>,
+    runner: &dyn CaseRunner,
+    report: &ReportOptions,
+) -> Result<MergeOutcome> {
     let Some(first) = dirs.first() else {
         return Err(Error::Usage(
             "merge: give at least one directory".to_owned(),
@@ -41,10 +59,7 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<MergeOutcome> {
     let mut text = None;
     let mut file: Option<CampaignFile> = None;
     for d in dirs {
-        let t = read_campaign_copy(d)?.ok_or_else(|| Error::OutputDir {
-            path: d.clone(),
-            message: "no campaign.toml: not a sweep output directory".to_owned(),
-        })?;
+        let t = campaign_text(d)?;
         let f: CampaignFile = toml::from_str(&t).map_err(|e| Error::OutputDir {
             path: campaign_copy(d),
             message: format!("unreadable campaign copy: {e}"),
@@ -67,8 +82,24 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<MergeOutcome> {
         }
     }
     let text = text.unwrap_or_default();
-    let campaign = Campaign::from_toml(&text, &campaign_copy(out))?;
+    let campaign = match campaign_file {
+        Some(path) => {
+            let c = Campaign::load(path)?;
+            if Some(&c.file) != file.as_ref() {
+                return Err(Error::OutputDir {
+                    path: first.clone(),
+                    message: format!(
+                        "holds a different campaign than {}; give the campaign the shards ran",
+                        path.display()
+                    ),
+                });
+            }
+            c
+        }
+        None => Campaign::from_toml(&text, &campaign_copy(out))?,
+    };
     let plan = Plan::new(&campaign).map_err(Error::Usage)?;
+    crate::execute::check_series_ids(&plan, report)?;
     create_dir(&cases_dir(out))?;
     write_atomic(&campaign_copy(out), text.as_bytes())?;
     let mut copied = 0;
@@ -100,6 +131,6 @@ pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<MergeOutcome> {
             copied += 1;
         }
     }
-    let reports = write_reports(out, &campaign, &plan)?;
+    let reports = write_reports(out, &campaign, &plan, runner, report)?;
     Ok(MergeOutcome { copied, reports })
 }

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::metrics::{Metric, Timing};
 
 /// Largest number of seeds per case a campaign may ask for.
 pub const MAX_SEEDS: u32 = 100_000;
@@ -24,7 +25,7 @@ pub struct CampaignFile {
     /// The scenario every case starts from, relative to the campaign file.
     pub base_scenario: PathBuf,
     /// The campaign seed; the per-case seed list is derived from it
-    /// (see [`crate::sweep::cases::derive_seeds`]).
+    /// (see [`crate::cases::derive_seeds`]).
     #[serde(default = "default_campaign_seed")]
     pub seed: u64,
     /// Number of seeds (wave realisations) per case; every case gets the
@@ -34,11 +35,11 @@ pub struct CampaignFile {
     /// Fixed overrides applied to every case: TOML path to TOML value.
     #[serde(default)]
     pub set: BTreeMap<String, toml::Value>,
-    /// Summary keys left out of every record because they are not a
-    /// function of the inputs (wall-clock timings); keeps outputs bitwise
-    /// deterministic.
+    /// The timing metrics left out of every record because they are not
+    /// a function of the inputs (`wall_seconds`, `realtime_factor`); keeps
+    /// outputs bitwise deterministic.
     #[serde(default = "default_drop_metrics")]
-    pub drop_metrics: Vec<String>,
+    pub drop_metrics: Vec<Timing>,
     /// The control mode the gain from compensation is measured against.
     #[serde(default = "default_baseline_mode")]
     pub baseline_mode: String,
@@ -66,8 +67,8 @@ fn default_campaign_seed() -> u64 {
 fn default_seeds() -> u32 {
     1
 }
-fn default_drop_metrics() -> Vec<String> {
-    vec!["wall_seconds".to_owned(), "realtime_factor".to_owned()]
+fn default_drop_metrics() -> Vec<Timing> {
+    vec![Timing::WallSeconds, Timing::RealtimeFactor]
 }
 fn default_baseline_mode() -> String {
     "none".to_owned()
@@ -234,8 +235,8 @@ pub enum TensionLimit {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MetricLimit {
-    /// Summary key.
-    pub metric: String,
+    /// The metric (its `summary.json` key).
+    pub metric: Metric,
     /// Largest allowed value (inclusive).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max: Option<f64>,
@@ -509,7 +510,7 @@ impl Campaign {
                 "each scenario path is set by one axis, `set` entry or named axis only",
             )
         })?;
-        let reserved = crate::sweep::cases::RESERVED_COLUMNS;
+        let reserved = crate::cases::RESERVED_COLUMNS;
         if let Some(n) = names
             .iter()
             .find(|n| reserved.contains(&n.as_str()) || n.is_empty())
@@ -560,7 +561,7 @@ impl Campaign {
             if m.max.is_none() && m.min.is_none() {
                 return Err(self.invalid(
                     &format!("criteria.metric[{i}]"),
-                    &m.metric,
+                    m.metric,
                     "give max, min or both",
                 ));
             }

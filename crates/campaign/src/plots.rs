@@ -10,10 +10,10 @@ use plotters::coord::combinators::IntoLinspace;
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
 use plotters::prelude::*;
 
-use super::cases::{Plan, Role};
-use super::operability::OperabilityTable;
-use super::store::{create_dir, write_atomic};
+use crate::cases::{Plan, Role};
 use crate::error::{Error, Result};
+use crate::operability::OperabilityTable;
+use crate::store::{create_dir, write_atomic};
 
 const PASS: RGBColor = RGBColor(76, 175, 80);
 const FAIL: RGBColor = RGBColor(229, 57, 53);
@@ -79,7 +79,8 @@ fn plot_err(path: &Path, e: impl std::fmt::Display) -> Error {
     }
 }
 
-fn title_of(plan: &Plan, group: &[String]) -> String {
+/// The title of a group's operability map: `operability: mode = heave, ...`.
+pub fn title_of(plan: &Plan, group: &[String]) -> String {
     let names = plan.columns.iter().filter(|c| c.role == Role::Group);
     let parts: Vec<String> = names
         .zip(group)
@@ -92,7 +93,8 @@ fn title_of(plan: &Plan, group: &[String]) -> String {
     }
 }
 
-fn period_label(plan: &Plan) -> &'static str {
+/// The period axis's label with its unit.
+pub fn period_label(plan: &Plan) -> &'static str {
     match plan.period {
         Some(p) if p.column() == "tp_s" => "Tp [s]",
         Some(_) => "wp [rad/s]",

@@ -7,13 +7,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use serde_json::{Map, Value};
+use serde::Deserialize;
 
-/// The summary of one run: a flat JSON object of metrics (numbers,
-/// booleans, null, strings), e.g. `max_wire_tension_n`, `slack_events`,
-/// `dnv_slack_sling_ok`, `landing_relative_velocity_m_s` (null when not
-/// landing).
-pub type Summary = Map<String, Value>;
+use crate::metrics::RunMetrics;
+use crate::timeseries::TimeSeries;
 
 /// Runs one case-seed of a campaign.
 ///
@@ -25,18 +22,18 @@ pub type Summary = Map<String, Value>;
 /// `seed` is the wave realisation seed (< 2^53); the runner writes it to
 /// the scenario's seed field itself.
 ///
-/// Must be deterministic (same inputs, bitwise same summary) and safe to
+/// Must be deterministic (same inputs, bitwise same metrics) and safe to
 /// call from many threads at once. An `Err` is recorded as a failed case
 /// with that message; the campaign goes on.
 pub trait CaseRunner: Sync {
     /// Runs the base scenario with the overrides and seed; returns the
-    /// summary metrics.
+    /// run's metrics.
     fn run(
         &self,
         base_scenario: &Path,
         overrides: &[(String, String)],
         seed: u64,
-    ) -> Result<Summary, String>;
+    ) -> Result<RunMetrics, String>;
 
     /// As [`CaseRunner::run`], and also keeps the run's full output
     /// (time series, plots) in `keep_dir` (`--keep-timeseries`). The
@@ -47,46 +44,55 @@ pub trait CaseRunner: Sync {
         overrides: &[(String, String)],
         seed: u64,
         keep_dir: &Path,
-    ) -> Result<Summary, String> {
+    ) -> Result<RunMetrics, String> {
         let _ = (base_scenario, overrides, seed, keep_dir);
         Err("this runner cannot keep time series (--keep-timeseries)".to_owned())
     }
+
+    /// The time series of one case-seed, for the report's plots. The
+    /// default refuses: the report then says so in place of the plots.
+    fn time_series(
+        &self,
+        base_scenario: &Path,
+        overrides: &[(String, String)],
+        seed: u64,
+    ) -> Result<TimeSeries, String> {
+        let _ = (base_scenario, overrides, seed);
+        Err("this runner gives no time series".to_owned())
+    }
 }
 
-/// Keeps the scalar entries of a `summary.json` object (numbers,
-/// booleans, null, strings) and drops nested ones (the echoed scenario),
-/// except that the wire's safe working load `scenario.wire.swl_n`, when
-/// given, becomes `safe_working_load_n` (for the `max_tension_n = "swl"`
-/// criterion) unless the top level has that key already.
-pub fn flatten_summary(v: Value) -> Result<Summary, String> {
-    match v {
-        Value::Object(m) => {
-            let swl = m
-                .get("scenario")
-                .and_then(|s| s.get("wire"))
-                .and_then(|w| w.get("swl_n"))
-                .filter(|x| x.is_number())
-                .cloned();
-            let mut out: Summary = m
-                .into_iter()
-                .filter(|(_, v)| !matches!(v, Value::Object(_) | Value::Array(_)))
-                .collect();
-            if let Some(swl) = swl {
-                out.entry("safe_working_load_n").or_insert(swl);
-            }
-            Ok(out)
-        }
-        other => Err(format!(
-            "summary.json is not a JSON object but {}",
-            match other {
-                Value::Null => "null",
-                Value::Bool(_) => "a boolean",
-                Value::Number(_) => "a number",
-                Value::String(_) => "a string",
-                _ => "an array",
-            }
-        )),
+/// What the campaign reads of a `summary.json`: the metrics, and the
+/// wire's safe working load from the scenario echo.
+#[derive(Debug, Deserialize)]
+struct SummaryJson {
+    #[serde(flatten)]
+    metrics: RunMetrics,
+    #[serde(default)]
+    scenario: Option<ScenarioEcho>,
+}
+
+#[derive(Debug, Deserialize)]
+struct ScenarioEcho {
+    #[serde(default)]
+    wire: Option<WireEcho>,
+}
+
+#[derive(Debug, Deserialize)]
+struct WireEcho {
+    #[serde(default)]
+    swl_n: Option<f64>,
+}
+
+/// The [`RunMetrics`] of a `summary.json` text (the scenario echo's
+/// `wire.swl_n` becomes `safe_working_load_n`).
+pub fn metrics_of_summary_json(text: &str) -> Result<RunMetrics, String> {
+    let s: SummaryJson = serde_json::from_str(text).map_err(|e| e.to_string())?;
+    let mut m = s.metrics;
+    if m.safe_working_load_n.is_none() {
+        m.safe_working_load_n = s.scenario.and_then(|e| e.wire).and_then(|w| w.swl_n);
     }
+    Ok(m)
 }
 
 /// Runs each case as a child process:
@@ -138,7 +144,7 @@ impl ProcessRunner {
         overrides: &[(String, String)],
         seed: u64,
         out: &Path,
-    ) -> Result<Summary, String> {
+    ) -> Result<RunMetrics, String> {
         let mut cmd = Command::new(&self.program);
         cmd.arg("run").arg(base);
         for (k, v) in overrides {
@@ -161,9 +167,7 @@ impl ProcessRunner {
         let path = out.join("summary.json");
         let text =
             std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let v: Value =
-            serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-        flatten_summary(v)
+        metrics_of_summary_json(&text).map_err(|e| format!("{}: {e}", path.display()))
     }
 }
 
@@ -173,7 +177,7 @@ impl CaseRunner for ProcessRunner {
         base_scenario: &Path,
         overrides: &[(String, String)],
         seed: u64,
-    ) -> Result<Summary, String> {
+    ) -> Result<RunMetrics, String> {
         let dir = tempfile::tempdir().map_err(|e| format!("temporary directory: {e}"))?;
         self.run_in(base_scenario, overrides, seed, dir.path())
     }
@@ -184,7 +188,7 @@ impl CaseRunner for ProcessRunner {
         overrides: &[(String, String)],
         seed: u64,
         keep_dir: &Path,
-    ) -> Result<Summary, String> {
+    ) -> Result<RunMetrics, String> {
         self.run_in(base_scenario, overrides, seed, keep_dir)
     }
 }
@@ -193,24 +197,25 @@ impl CaseRunner for ProcessRunner {
 mod tests {
     use super::*;
 
+    fn template(window: &str) -> String {
+        let mut m = crate::synthetic::SyntheticRunner::default()
+            .run(Path::new("b"), &[], 1)
+            .unwrap();
+        m.metrics.payload_residual_window = window.to_owned();
+        m.safe_working_load_n = None;
+        let mut v = serde_json::to_value(&m).unwrap();
+        v["scenario"] = serde_json::json!({"wire": {"swl_n": 2.5e5, "mbl_n": null}, "sea": {}});
+        v.to_string()
+    }
+
     #[test]
-    fn flatten_drops_nested_values_only() {
-        let v: Value = serde_json::from_str(
-            r#"{"a": 1.5, "b": true, "c": null, "d": "x", "scenario": {"sea": {}}, "e": [1]}"#,
-        )
-        .unwrap();
-        let m = flatten_summary(v).unwrap();
-        let keys: Vec<&str> = m.keys().map(String::as_str).collect();
-        assert_eq!(keys, ["a", "b", "c", "d"]);
-        let v: Value = serde_json::from_str(
-            r#"{"a": 1, "scenario": {"wire": {"swl_n": 2.5e5, "mbl_n": null}}}"#,
-        )
-        .unwrap();
-        let m = flatten_summary(v).unwrap();
-        assert_eq!(m["safe_working_load_n"], 2.5e5);
-        let v: Value = serde_json::from_str(r#"{"scenario": {"wire": {"swl_n": null}}}"#).unwrap();
-        assert!(flatten_summary(v).unwrap().is_empty());
-        assert!(flatten_summary(Value::Bool(true)).is_err());
+    fn summary_json_reads_into_typed_metrics() {
+        let m = metrics_of_summary_json(&template("w")).unwrap();
+        assert_eq!(m.safe_working_load_n, Some(2.5e5));
+        assert_eq!(m.metrics.payload_residual_window, "w");
+        let e = metrics_of_summary_json("{\"samples\": 3}").unwrap_err();
+        assert!(e.contains("missing field"), "{e}");
+        assert!(metrics_of_summary_json("true").is_err());
     }
 
     #[test]
@@ -228,13 +233,19 @@ mod tests {
         use std::os::unix::fs::PermissionsExt;
         let dir = tempfile::tempdir().unwrap();
         let script = dir.path().join("liftsim");
+        let tpl = dir.path().join("summary.tpl");
+        std::fs::write(&tpl, template("ARGS")).unwrap();
         std::fs::write(
             &script,
-            "#!/bin/sh\n\
-             [ \"$1\" = run ] || exit 3\n\
-             args=\"$*\"\n\
-             while [ $# -gt 0 ]; do if [ \"$1\" = --out ]; then out=$2; fi; shift; done\n\
-             printf '{\"args\": \"%s\", \"x\": 1, \"scenario\": {}}' \"$(echo $args | sed 's/\"/Q/g')\" > \"$out/summary.json\"\n",
+            format!(
+                "#!/bin/sh\n\
+                 [ \"$1\" = run ] || exit 3\n\
+                 args=\"$*\"\n\
+                 while [ $# -gt 0 ]; do if [ \"$1\" = --out ]; then out=$2; fi; shift; done\n\
+                 q=$(echo $args | sed 's/\"/Q/g')\n\
+                 sed \"s|ARGS|$q|\" {} > \"$out/summary.json\"\n",
+                tpl.display()
+            ),
         )
         .unwrap();
         std::fs::set_permissions(&script, std::fs::Permissions::from_mode(0o755)).unwrap();
@@ -249,7 +260,7 @@ mod tests {
                 42,
             )
             .unwrap();
-        let args = m["args"].as_str().unwrap();
+        let args = m.metrics.payload_residual_window.as_str();
         assert!(
             args.starts_with(
                 "run base.toml --set sea.hs_m=2.5 --set control.mode=QheaveQ --set sea.seed=42 --out "
@@ -257,8 +268,6 @@ mod tests {
             "{args}"
         );
         assert!(args.ends_with(" --quiet"), "{args}");
-        assert_eq!(m["x"], 1);
-        assert!(!m.contains_key("scenario"));
         let fail = dir.path().join("fail");
         std::fs::write(&fail, "#!/bin/sh\necho 'bad field sea.hs_m' >&2\nexit 2\n").unwrap();
         std::fs::set_permissions(&fail, std::fs::Permissions::from_mode(0o755)).unwrap();

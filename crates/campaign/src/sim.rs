@@ -2,14 +2,17 @@
 //! crate liftsim-scenario (`load_scenario` with the overrides and the seed as
 //! `--set` expressions, then `run_scenario`), on the sweep's worker
 //! thread. No process start, no temporary directory, no JSON round trip
-//! of the summary; the same numbers as `liftsim run` writes.
+//! of the summary; the same numbers as `liftsim run` writes, typed
+//! ([`RunMetrics::from_summary`]).
 
 use std::path::Path;
 
 use liftsim_output::{Plots, write_run_outputs};
 use liftsim_scenario::{FileCheck, RunResult, Scenario, load_scenario, run_scenario};
 
-use super::runner::{CaseRunner, Summary, flatten_summary};
+use crate::metrics::RunMetrics;
+use crate::runner::CaseRunner;
+use crate::timeseries::TimeSeries;
 
 /// Runs each case-seed in-process through liftsim-scenario and the engine.
 #[derive(Debug, Clone)]
@@ -59,21 +62,16 @@ impl SimRunner {
     }
 }
 
-/// The flat metrics of a run, as [`flatten_summary`] makes them from a
-/// `summary.json` (non-finite numbers become null, as in the file).
-fn summary_of(result: &RunResult) -> Result<Summary, String> {
-    let v = serde_json::to_value(&result.summary).map_err(|e| format!("summary: {e}"))?;
-    flatten_summary(v)
-}
-
 impl CaseRunner for SimRunner {
     fn run(
         &self,
         base_scenario: &Path,
         overrides: &[(String, String)],
         seed: u64,
-    ) -> Result<Summary, String> {
-        summary_of(&self.simulate(base_scenario, overrides, seed)?)
+    ) -> Result<RunMetrics, String> {
+        Ok(RunMetrics::from_summary(
+            &self.simulate(base_scenario, overrides, seed)?.summary,
+        ))
     }
 
     fn run_keeping_output(
@@ -82,11 +80,21 @@ impl CaseRunner for SimRunner {
         overrides: &[(String, String)],
         seed: u64,
         keep_dir: &Path,
-    ) -> Result<Summary, String> {
+    ) -> Result<RunMetrics, String> {
         let result = self.simulate(base_scenario, overrides, seed)?;
         write_run_outputs(keep_dir, result.samples(), &result.summary, Plots::Skip)
             .map_err(|e| format!("{}: {e}", keep_dir.display()))?;
-        summary_of(&result)
+        Ok(RunMetrics::from_summary(&result.summary))
+    }
+
+    fn time_series(
+        &self,
+        base_scenario: &Path,
+        overrides: &[(String, String)],
+        seed: u64,
+    ) -> Result<TimeSeries, String> {
+        let result = self.simulate(base_scenario, overrides, seed)?;
+        Ok(TimeSeries::of_samples(result.samples()))
     }
 }
 

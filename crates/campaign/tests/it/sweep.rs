@@ -6,9 +6,10 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use xtask::sweep::cases::Unit;
-use xtask::sweep::runner::Summary;
-use xtask::sweep::{
+use liftsim_campaign::RunMetrics;
+use liftsim_campaign::cases::Unit;
+use liftsim_campaign::reports::ReportOptions;
+use liftsim_campaign::{
     Campaign, CaseRunner, Plan, Shard, SweepOptions, SyntheticRunner, merge, sweep,
 };
 
@@ -30,6 +31,7 @@ fn opts(campaign: &Path, out: &Path) -> SweepOptions {
         resume: false,
         quiet: true,
         keep_timeseries: false,
+        report: ReportOptions::default(),
     }
 }
 
@@ -91,7 +93,7 @@ struct Counting {
 }
 
 impl CaseRunner for Counting {
-    fn run(&self, b: &Path, o: &[(String, String)], s: u64) -> Result<Summary, String> {
+    fn run(&self, b: &Path, o: &[(String, String)], s: u64) -> Result<RunMetrics, String> {
         self.calls.fetch_add(1, Ordering::Relaxed);
         self.inner.run(b, o, s)
     }
@@ -218,7 +220,14 @@ fn deterministic_across_jobs_and_sharding() {
         sweep(&o, &runner).unwrap();
     }
     let merged = d.path().join("merged");
-    let m = merge(&merged, &shards).unwrap();
+    let m = merge(
+        &merged,
+        &shards,
+        None,
+        &SyntheticRunner::default(),
+        &ReportOptions::default(),
+    )
+    .unwrap();
     assert_eq!(m.reports.missing, 0);
     assert_eq!(
         t1,
@@ -226,7 +235,14 @@ fn deterministic_across_jobs_and_sharding() {
         "sharded + merged differs from a single run"
     );
     // Merging into one of the shard directories gives the same files too.
-    merge(&shards[0], &shards).unwrap();
+    merge(
+        &shards[0],
+        &shards,
+        None,
+        &SyntheticRunner::default(),
+        &ReportOptions::default(),
+    )
+    .unwrap();
     assert_eq!(t1, tree(&shards[0]));
 }
 
@@ -308,7 +324,10 @@ fn resume_runs_only_what_is_missing_or_failed() {
     // Hs 6.0 failed for 2 modes x 2 Tp x 3 seeds = 12: retried.
     assert_eq!(runner.calls.load(Ordering::Relaxed), 6 + 12);
     assert_eq!((r.ran, r.skipped), (18, 114));
-    std::fs::remove_file(cases.join(".tmp-half")).unwrap();
+    assert!(
+        !cases.join(".tmp-half").exists(),
+        "--resume removes stale temporaries"
+    );
     assert_eq!(full, tree(&out));
     // A different campaign is refused even with --resume.
     std::fs::write(&path, GRID.replace("seeds = 3", "seeds = 4")).unwrap();
@@ -328,7 +347,7 @@ fn stats_mpm_matches_the_synthetic_gumbel_location() {
     let out = d.path().join("out");
     sweep(&opts(&path, &out), &SyntheticRunner::default()).unwrap();
     let (head, rows) = csv_rows(&out.join("stats.csv"));
-    let w = xtask::sweep::synthetic::WEIGHT_N;
+    let w = liftsim_campaign::synthetic::WEIGHT_N;
     let c = 2.0 * (0.5 + 0.5 * (2.0 * std::f64::consts::PI / 8.0));
     let (mu, beta) = (w * (1.0 + 0.25 * c), w * 0.25 * c * 0.15);
     let mpm: f64 = rows[0][col(&head, "max_wire_tension_n_mpm")]
@@ -339,7 +358,7 @@ fn stats_mpm_matches_the_synthetic_gumbel_location() {
         .unwrap();
     let se = 1.053 * beta / 2000f64.sqrt();
     liftsim_validation::check!(
-        id: "xtask.stats.campaign_mpm",
+        id: "campaign.stats.campaign_mpm",
         what: "most probable maximum tension of a 2000-seed synthetic campaign (stats.csv, Gumbel MLE)",
         reference: "analytic: the synthetic maxima are exactly Gumbel; MPM = location (in MLE standard errors 1.053 beta / sqrt n)",
         unit: "standard errors",
@@ -349,7 +368,7 @@ fn stats_mpm_matches_the_synthetic_gumbel_location() {
     );
     let mean_exact = mu + 0.577_215_664_901_532_9 * beta;
     liftsim_validation::check!(
-        id: "xtask.stats.campaign_mean",
+        id: "campaign.stats.campaign_mean",
         what: "mean of the per-seed maxima of the same campaign (stats.csv)",
         reference: "analytic: Gumbel mean mu + gamma beta (in standard errors 1.2825 beta / sqrt n)",
         unit: "standard errors",
@@ -395,7 +414,7 @@ fn operability_limiting_hs_from_a_tension_limit() {
             let m = runner
                 .run(Path::new("base.toml"), &case.overrides, plan.seeds[0])
                 .unwrap();
-            if m["max_wire_tension_n"].as_f64().unwrap() <= 309_015.0 {
+            if m.metrics.max_wire_tension_n <= 309_015.0 {
                 expect = case.hs_m;
             } else {
                 break;
@@ -460,7 +479,7 @@ fn peak_memory_of_a_1000_case_campaign() {
     eprintln!(
         "1000-case synthetic campaign: {:.2} s, peak RSS {:?} KiB",
         t.elapsed().as_secs_f64(),
-        xtask::sweep::memory::peak_rss_kib()
+        liftsim_campaign::memory::peak_rss_kib()
     );
 }
 
@@ -468,7 +487,7 @@ fn peak_memory_of_a_1000_case_campaign() {
 struct Panicky;
 
 impl CaseRunner for Panicky {
-    fn run(&self, b: &Path, o: &[(String, String)], s: u64) -> Result<Summary, String> {
+    fn run(&self, b: &Path, o: &[(String, String)], s: u64) -> Result<RunMetrics, String> {
         if o.iter().any(|(k, v)| k == "sea.hs_m" && v == "2.0") {
             panic!("index out of bounds in a physics crate");
         }

@@ -1,15 +1,15 @@
 //! The campaign's output directory: one JSON record per case-seed in
 //! `DIR/cases/<case-id>.json`, written atomically (temporary file in the
-//! same directory, then rename), and `DIR/campaign.json`, the campaign the
+//! same directory, then rename), and `DIR/campaign.toml`, the campaign the
 //! records belong to.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Map, Value};
 
 use crate::error::{Error, Result};
+use crate::metrics::{RunMetrics, record_field};
 
 /// Outcome of one case-seed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -38,11 +38,15 @@ pub struct CaseRecord {
     pub overrides: Vec<(String, String)>,
     /// Outcome.
     pub status: Status,
-    /// Summary metrics (empty when failed).
-    pub metrics: Map<String, Value>,
+    /// The run's metrics (`None`, written `{}`, when failed).
+    #[serde(with = "record_field")]
+    pub metrics: Option<RunMetrics>,
     /// The error message when failed.
     pub error: Option<String>,
 }
+
+/// The name prefix of the temporary files of [`write_atomic`].
+pub const TMP_PREFIX: &str = ".tmp-";
 
 /// Writes `bytes` to `path` atomically: a temporary file in the same
 /// directory, then renamed over `path`, so a killed process leaves the
@@ -53,7 +57,7 @@ pub struct CaseRecord {
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let dir = path.parent().unwrap_or_else(|| Path::new("."));
     let mut builder = tempfile::Builder::new();
-    builder.prefix(".tmp-");
+    builder.prefix(TMP_PREFIX);
     // Ordinary result files (0644), not tempfile's private 0600.
     #[cfg(unix)]
     {
@@ -118,6 +122,27 @@ pub fn read_campaign_copy(out: &Path) -> Result<Option<String>> {
     }
 }
 
+/// Removes the temporary files a killed process left in `DIR/cases/`
+/// (records it was writing when it died: they are rerun); returns how
+/// many. Only for a directory no other sweep is writing to.
+pub fn remove_stale_temporaries(out: &Path) -> Result<usize> {
+    let dir = cases_dir(out);
+    let entries = match std::fs::read_dir(&dir) {
+        Ok(e) => e,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(0),
+        Err(e) => return Err(Error::io(&dir, e)),
+    };
+    let mut n = 0;
+    for e in entries {
+        let e = e.map_err(|e| Error::io(&dir, e))?;
+        if e.file_name().to_string_lossy().starts_with(TMP_PREFIX) {
+            std::fs::remove_file(e.path()).map_err(|err| Error::io(e.path(), err))?;
+            n += 1;
+        }
+    }
+    Ok(n)
+}
+
 /// Creates a directory and its parents.
 pub fn create_dir(path: &Path) -> Result<()> {
     std::fs::create_dir_all(path).map_err(|e| Error::io(path, e))
@@ -126,14 +151,15 @@ pub fn create_dir(path: &Path) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::runner::CaseRunner;
 
     #[test]
     fn record_round_trips_and_leaves_no_temporary_file() {
         let dir = tempfile::tempdir().unwrap();
         create_dir(&cases_dir(dir.path())).unwrap();
-        let mut metrics = Map::new();
-        metrics.insert("max_wire_tension_n".into(), Value::from(1.25e5));
-        metrics.insert("landing_relative_velocity_m_s".into(), Value::Null);
+        let metrics = crate::synthetic::SyntheticRunner::default()
+            .run(Path::new("b"), &[], 1)
+            .ok();
         let r = CaseRecord {
             case_id: "c0001-s02".into(),
             case_index: 1,
@@ -145,7 +171,10 @@ mod tests {
             error: None,
         };
         write_record(dir.path(), &r).unwrap();
-        assert_eq!(read_record(dir.path(), "c0001-s02").unwrap(), Some(r));
+        assert_eq!(
+            read_record(dir.path(), "c0001-s02").unwrap(),
+            Some(r.clone())
+        );
         assert_eq!(read_record(dir.path(), "c0001-s03").unwrap(), None);
         let names: Vec<_> = std::fs::read_dir(cases_dir(dir.path()))
             .unwrap()
@@ -163,5 +192,20 @@ mod tests {
         }
         std::fs::write(record_path(dir.path(), "bad"), "{").unwrap();
         assert!(read_record(dir.path(), "bad").is_err());
+        // A failed run's record: `{}` metrics, read back as none.
+        let failed = CaseRecord {
+            case_id: "c0002-s00".into(),
+            status: Status::Failed,
+            metrics: None,
+            error: Some("blow-up".into()),
+            ..r.clone()
+        };
+        write_record(dir.path(), &failed).unwrap();
+        let text = std::fs::read_to_string(record_path(dir.path(), "c0002-s00")).unwrap();
+        assert!(text.contains("\"metrics\": {}"), "{text}");
+        assert_eq!(read_record(dir.path(), "c0002-s00").unwrap(), Some(failed));
+        std::fs::write(cases_dir(dir.path()).join(".tmp-x1"), "{").unwrap();
+        assert_eq!(remove_stale_temporaries(dir.path()).unwrap(), 1);
+        assert!(!cases_dir(dir.path()).join(".tmp-x1").exists());
     }
 }

@@ -6,9 +6,9 @@
 //! every Hs run at that period up to and including it is operable (cells
 //! not run are skipped); none when the smallest Hs run already fails.
 
-use super::cases::{Plan, Role};
-use super::criteria::operable;
-use super::reports::CaseCounts;
+use crate::cases::{Plan, Role};
+use crate::criteria::operable;
+use crate::reports::CaseCounts;
 
 /// One Hs x period cell.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -159,7 +159,7 @@ pub fn build_tables(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sweep::campaign::Campaign;
+    use crate::campaign::Campaign;
     use std::path::Path;
 
     fn plan(text: &str) -> Plan {
