@@ -36,6 +36,15 @@ pub enum Error {
         /// What went wrong (with the log to look at).
         message: String,
     },
+    /// `cargo xtask tidy` could not read the workspace (its manifest or
+    /// `cargo metadata`).
+    #[error("{path}: {message}")]
+    Tidy {
+        /// The file concerned.
+        path: PathBuf,
+        /// What went wrong.
+        message: String,
+    },
 }
 
 impl Error {

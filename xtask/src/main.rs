@@ -26,6 +26,8 @@ Tasks:
   validate [--out FILE] [--keep-log FILE] [--from-log FILE]
               run the whole test suite and write docs/validation.md
               (every validation check, its tolerance and measured error)
+  tidy        check module docs, dependency direction, docs/ARCHITECTURE.md's
+              code map, docs without history, results pages' commands
   help        print this help
 
 `cargo xtask <TASK> --help` for a task's options.
@@ -59,6 +61,8 @@ enum Task {
         #[arg(long, conflicts_with = "keep_log")]
         from_log: Option<PathBuf>,
     },
+    /// Check the repository's structure and docs (xtask/src/tidy.rs).
+    Tidy,
 }
 
 fn print_validation(out: &std::path::Path, o: &validate::ValidateOutcome) {
@@ -131,6 +135,19 @@ fn run(task: Task) -> Result<ExitCode, xtask::Error> {
                 ExitCode::FAILURE
             })
         }
+        Task::Tidy => {
+            let failures = xtask::tidy::tidy(&validate::workspace_root())?;
+            for f in &failures {
+                println!("{f}");
+            }
+            if failures.is_empty() {
+                println!("tidy: clean");
+                Ok(ExitCode::SUCCESS)
+            } else {
+                println!("tidy: {} failures", failures.len());
+                Ok(ExitCode::FAILURE)
+            }
+        }
     }
 }
 
@@ -141,7 +158,7 @@ fn main() -> ExitCode {
             print!("{HELP}");
             return ExitCode::SUCCESS;
         }
-        Some("sweep" | "merge" | "slurm-e2e" | "validate") => {}
+        Some("sweep" | "merge" | "slurm-e2e" | "validate" | "tidy") => {}
         Some(other) => {
             eprintln!("error: unknown task `{other}`\n\n{HELP}");
             return ExitCode::from(2);

@@ -2,4 +2,5 @@
 //! per topic (one link instead of one per file).
 
 mod cli;
+mod tidy;
 mod validation_doc;

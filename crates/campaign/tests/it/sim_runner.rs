@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 
 use liftsim_campaign::reports::ReportOptions;
 use liftsim_campaign::{CaseRunner, Shard, SimRunner, SweepOptions, merge, sweep};
+use liftsim_testkit::cli::{col, csv_rows};
 
 /// The bundled SS5 scenario of the thesis campaign.
 fn base_scenario() -> PathBuf {
@@ -82,22 +83,6 @@ fn reports(dir: &Path) -> BTreeMap<&'static str, Vec<u8>> {
     .into_iter()
     .map(|f| (f, std::fs::read(dir.join(f)).unwrap()))
     .collect()
-}
-
-fn csv_rows(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut r = csv::Reader::from_path(path).unwrap();
-    let head = r.headers().unwrap().iter().map(str::to_owned).collect();
-    let rows = r
-        .records()
-        .map(|x| x.unwrap().iter().map(str::to_owned).collect())
-        .collect();
-    (head, rows)
-}
-
-fn col(head: &[String], name: &str) -> usize {
-    head.iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column {name} in {head:?}"))
 }
 
 #[test]

@@ -12,6 +12,7 @@ use liftsim_campaign::reports::ReportOptions;
 use liftsim_campaign::{
     Campaign, CaseRunner, Plan, Shard, SweepOptions, SyntheticRunner, merge, sweep,
 };
+use liftsim_testkit::cli::{col, csv_rows};
 
 /// A campaign file and its base scenario in a fresh directory.
 fn campaign_dir(text: &str) -> (tempfile::TempDir, PathBuf) {
@@ -53,22 +54,6 @@ fn tree(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
     let mut out = BTreeMap::new();
     walk(dir, dir, &mut out);
     out
-}
-
-fn csv_rows(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut r = csv::Reader::from_path(path).unwrap();
-    let head = r.headers().unwrap().iter().map(str::to_owned).collect();
-    let rows = r
-        .records()
-        .map(|x| x.unwrap().iter().map(str::to_owned).collect())
-        .collect();
-    (head, rows)
-}
-
-fn col(head: &[String], name: &str) -> usize {
-    head.iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column {name} in {head:?}"))
 }
 
 const GRID: &str = r#"

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use liftsim_scenario::{self as scenario, FileCheck};
+use liftsim_testkit::cli::{assert_fails, run_cli};
 
 const BIN: &str = env!("CARGO_BIN_EXE_liftsim");
 
@@ -50,38 +51,10 @@ fn case(text: &str) -> Case {
     }
 }
 
-fn liftsim(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .env_remove("RUST_BACKTRACE")
-        .output()
-        .unwrap()
-}
-
 fn check(path: &Path, extra: &[&str]) -> Output {
     let mut a = vec!["check", path.to_str().unwrap()];
     a.extend_from_slice(extra);
-    liftsim(&a)
-}
-
-/// Exit code 2 and exactly one line on stderr, containing every `needle`.
-fn assert_fails(o: &Output, needles: &[&str]) -> String {
-    let err = String::from_utf8_lossy(&o.stderr).to_string();
-    assert_eq!(o.status.code(), Some(2), "stderr: {err}");
-    assert!(
-        !err.contains("panicked") && !err.to_lowercase().contains("backtrace"),
-        "{err}"
-    );
-    assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
-    for n in needles {
-        assert!(err.contains(n), "missing {n:?} in: {err}");
-    }
-    assert!(
-        o.stdout.is_empty(),
-        "stdout on error: {}",
-        String::from_utf8_lossy(&o.stdout)
-    );
-    err
+    run_cli(BIN, &a)
 }
 
 #[test]
@@ -226,7 +199,7 @@ fn missing_scenario_file() {
     assert_fails(&check(&p, &[]), &["nope.toml", "cannot read"]);
     // A bare name that is no bundled scenario lists the bundled ones.
     assert_fails(
-        &liftsim(&["check", "no-such-scenario"]),
+        &run_cli(BIN, &["check", "no-such-scenario"]),
         &["no-such-scenario", "thesis-ss5"],
     );
 }
@@ -330,7 +303,7 @@ fn bad_set_paths_and_syntax() {
 
 #[test]
 fn scenarios_lists_the_bundled_ones() {
-    let o = liftsim(&["scenarios"]);
+    let o = run_cli(BIN, &["scenarios"]);
     assert_eq!(o.status.code(), Some(0));
     let out = String::from_utf8_lossy(&o.stdout);
     for name in [
@@ -575,7 +548,10 @@ fn a_sea_outside_the_rao_headings_fails_check_and_run_with_the_line() {
     ];
     assert_fails(&check(&c.scenario, &[]), &needles);
     let out_dir = c.scenario.with_file_name("out");
-    let o = liftsim(&["run", &s, "--quiet", "--out", out_dir.to_str().unwrap()]);
+    let o = run_cli(
+        BIN,
+        &["run", &s, "--quiet", "--out", out_dir.to_str().unwrap()],
+    );
     assert_fails(&o, &needles);
     assert!(
         !out_dir.exists(),
@@ -625,5 +601,23 @@ fn bad_vessel_import_options_name_file_line_and_field() {
             "s.toml:10: vessel.import.mirror_port_starboard = true",
             "vessel.json: mirror_port_starboard is set but headings",
         ],
+    );
+}
+
+#[test]
+fn a_directory_named_like_a_bundled_scenario_does_not_hide_it() {
+    // `liftsim run thesis-ss5 --out thesis-ss5` leaves a directory of that
+    // name; the next `liftsim check thesis-ss5` still means the scenario.
+    let d = tempfile::tempdir().unwrap();
+    std::fs::create_dir(d.path().join("thesis-ss5")).unwrap();
+    let out = Command::new(BIN)
+        .args(["check", "thesis-ss5"])
+        .current_dir(d.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
     );
 }
