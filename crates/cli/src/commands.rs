@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 use crate::Error;
 
+pub mod campaign;
 pub mod check;
 pub mod dnv_splash;
 pub mod rao;
@@ -59,6 +60,13 @@ pub enum Command {
     /// operability table (or a fixed Hs limit): workability per month,
     /// window counts, operation lengths with downtime.
     Windows(windows::WindowsArgs),
+    /// Runs a sea-state campaign (docs/campaigns.md): cases.csv,
+    /// stats.csv, operability.csv, plots/ and report.html; exit 1 when a
+    /// case-seed failed (recorded, the others ran).
+    Sweep(liftsim_campaign::command::SweepArgs),
+    /// Joins the output directories of a campaign's shards into the files
+    /// one sweep writes; exit 1 when a case-seed failed or is missing.
+    Merge(liftsim_campaign::command::MergeArgs),
 }
 
 /// Prints what loading noted about a scenario (e.g. a `--set` replacing
@@ -88,6 +96,8 @@ pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<(), Error> {
             Command::Rao(a) => rao::run(&a, out),
             Command::DnvSplash(a) => dnv_splash::run(&a, out),
             Command::Windows(a) => windows::run(&a, out),
+            Command::Sweep(a) => campaign::sweep(&a, out),
+            Command::Merge(a) => campaign::merge(&a, out),
         },
     }
 }

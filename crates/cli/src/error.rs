@@ -1,7 +1,7 @@
 //! The CLI's error type. Every crate's error enum is wrapped here with
 //! `#[from]`, so `?` carries it up to `main`, which prints it to stderr on
-//! one line and exits with [`Error::exit_code`] (2, or 1 when the outputs of
-//! `liftsim windows` cannot be written).
+//! one line and exits with [`Error::exit_code`] (2; 1 when the outputs of
+//! `liftsim windows` cannot be written or a campaign is incomplete).
 
 use std::path::PathBuf;
 
@@ -59,6 +59,22 @@ pub enum Error {
     /// outputs that cannot be written.
     #[error(transparent)]
     Windows(#[from] weather_windows::Error),
+    /// A campaign (`sweep`, `merge`): a bad campaign file, option or
+    /// output directory.
+    #[error(transparent)]
+    Campaign(#[from] liftsim_campaign::Error),
+    /// A campaign ran but some case-seeds failed (each recorded with its
+    /// error in cases.csv) or, after a merge, have no record.
+    #[error(
+        "{failed} case-seeds failed and {missing} are missing (see the status and error \
+         columns of cases.csv)"
+    )]
+    Incomplete {
+        /// Failed case-seeds.
+        failed: usize,
+        /// Case-seeds without a record.
+        missing: usize,
+    },
     /// Rendering an output failed.
     #[error("rendering {what}: {message}")]
     Render {
@@ -76,6 +92,7 @@ impl Error {
     pub fn exit_code(&self) -> u8 {
         match self {
             Error::Windows(e) => u8::try_from(e.exit_code()).unwrap_or(2),
+            Error::Incomplete { .. } => 1,
             _ => 2,
         }
     }
