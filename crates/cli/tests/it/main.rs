@@ -5,6 +5,8 @@ mod cli_dnv_splash;
 mod cli_rao;
 mod cli_run;
 mod cli_scenario;
+mod cli_sweep;
 mod cli_waves;
 mod cli_windows;
 mod docs_theory;
+mod props;
