@@ -129,8 +129,9 @@ max_tension_n = 300000.0
         dom.contains("data-ready=\"yes\""),
         "the page did not finish: {dom}"
     );
+    // The error box stays hidden (report.js shows script errors there).
     assert!(
-        !dom.contains("could not be drawn"),
+        dom.contains("<div id=\"errors\" hidden=\"\"></div>"),
         "the page shows an error: {dom}"
     );
     for id in [
@@ -149,7 +150,7 @@ max_tension_n = 300000.0
     // series plots are SVG; the stats table has a header per column.
     assert!(dom.matches("<svg").count() >= 4, "{dom}");
     assert!(dom.contains("<table class=\"stats\""), "{dom}");
-    assert!(dom.contains("title=\"sort by max_wire_tension_n_mean\"") || dom.contains("sort by"));
+    assert!(dom.contains("title=\"sort by n_seeds\""), "{dom}");
     assert!(
         dom.contains("c0003-s01") && dom.contains("c0006-s00"),
         "{dom}"
@@ -159,4 +160,20 @@ max_tension_n = 300000.0
     for needle in ["src=\"", "href=\"", "@import", "url("] {
         assert!(!html.contains(needle), "report.html references `{needle}`");
     }
+}
+
+#[test]
+fn the_console_check_sees_an_uncaught_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let page = dir.path().join("bad.html");
+    std::fs::write(
+        &page,
+        "<!DOCTYPE html><html><body><script>noSuchFunction();</script></body></html>",
+    )
+    .unwrap();
+    let (_, console) = load(&page);
+    assert!(
+        console.iter().any(|l| l.contains("noSuchFunction")),
+        "{console:#?}"
+    );
 }
