@@ -10,6 +10,7 @@
 //! * [`recorder`]: the decimating sample buffer.
 //! * [`metrics`]: the summary metrics from the samples.
 //! * [`compensator_metrics`]: those of a compensator in the load path.
+//! * [`nan_as_null`]: reading back the `null` JSON writes for NaN.
 //! * [`seabed`]: `[seabed]`, the flat seabed and the payload's contact.
 //! * [`seabed_metrics`]: the landing's metrics (speed at contact,
 //!   re-contacts, heave in the hold before landing, dynamic amplification).
@@ -20,6 +21,7 @@ pub mod compensator_metrics;
 pub mod engine;
 pub mod error;
 pub mod metrics;
+pub mod nan_as_null;
 pub mod operation;
 pub mod recorder;
 pub mod reference;

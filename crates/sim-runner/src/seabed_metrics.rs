@@ -17,7 +17,7 @@
 //! * `max_top_tension_n`: the largest tension at the crane tip (a wire
 //!   with mass; `None` for the massless wire).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::sample::Sample;
 
@@ -31,7 +31,7 @@ pub struct SeabedMetricsConfig {
 }
 
 /// The landing's metrics.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SeabedMetrics {
     /// Downward speed at first contact, m/s.
     pub seabed_landing_speed_m_s: Option<f64>,
@@ -46,7 +46,7 @@ pub struct SeabedMetrics {
     /// landing, over the submerged weight.
     pub tension_daf: Option<f64>,
     /// Largest tension at the crane tip, N.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_top_tension_n: Option<f64>,
 }
 

@@ -3,7 +3,5 @@
 
 mod cli;
 mod results;
-mod sim_runner;
-mod sweep;
 mod tidy;
 mod validation_doc;

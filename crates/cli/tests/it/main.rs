@@ -6,6 +6,8 @@ mod cli_modes;
 mod cli_rao;
 mod cli_run;
 mod cli_scenario;
+mod cli_sweep;
 mod cli_waves;
 mod cli_windows;
 mod docs_theory;
+mod props;
