@@ -166,4 +166,13 @@ pub trait Controller {
 
     /// The controller's name (a mode name for the stock one).
     fn mode_name(&self) -> &str;
+
+    /// Whether the controller asks the engine to end the run after its
+    /// last [`Controller::update`] (default: never). A controller that
+    /// could not compute a command (one written in Python that raised an
+    /// exception) returns `true`; the engine then stops with an error
+    /// instead of applying that step's command.
+    fn stop_requested(&self) -> bool {
+        false
+    }
 }

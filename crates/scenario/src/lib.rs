@@ -41,7 +41,9 @@ use std::path::Path;
 
 pub use bundled::{data_dir, list_bundled, resolve_scenario_path};
 pub use error::{FieldError, Origin, ScenarioError};
-pub use run::{RunResult, run_scenario};
+pub use run::{
+    ControllerContext, RunResult, run_scenario, run_scenario_until, run_scenario_with_controller,
+};
 pub use scenario::Scenario;
 pub use sim_runner::reference::ReferencePath;
 pub use summary::{CompensatorSummary, REQUIRED_SUMMARY_KEYS, Summary};
@@ -77,11 +79,25 @@ pub fn load_scenario(
             format!("not UTF-8 text ({e})"),
         ),
     })?;
-    let mut scenario = parse_scenario(&text, file, sets)?;
+    load_scenario_text(&text, file, sets, check)
+}
+
+/// As [`load_scenario`] for scenario text given as if read from `file`
+/// (whose directory relative RAO paths are resolved against): parse,
+/// override, validate and resolve ([`parse_scenario`]), then check and
+/// import the referenced files when `check` says so. The scenario file
+/// itself is not read.
+pub fn load_scenario_text(
+    text: &str,
+    file: &Path,
+    sets: &[String],
+    check: FileCheck,
+) -> Result<Scenario, ScenarioError> {
+    let mut scenario = parse_scenario(text, file, sets)?;
     if check == FileCheck::Check {
         files::check_referenced_files(&scenario)?;
         scenario.imports =
-            imports::import_all(&scenario).map_err(|f| f.locate(&locator(file, &text, sets)))?;
+            imports::import_all(&scenario).map_err(|f| f.locate(&locator(file, text, sets)))?;
     }
     Ok(scenario)
 }

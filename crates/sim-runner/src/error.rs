@@ -36,4 +36,16 @@ pub enum Error {
         /// Time of the first non-finite state, s.
         t_s: f64,
     },
+    /// The caller's progress callback asked to stop (e.g. Ctrl-C).
+    #[error("the run was interrupted at t = {t_s:.3} s")]
+    Interrupted {
+        /// Simulation time when the run stopped, s.
+        t_s: f64,
+    },
+    /// The controller asked to stop ([`liftsim_core::control::Controller::stop_requested`]).
+    #[error("the controller stopped the run at t = {t_s:.3} s")]
+    ControllerStopped {
+        /// Simulation time of the step whose command was refused, s.
+        t_s: f64,
+    },
 }

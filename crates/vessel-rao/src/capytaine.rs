@@ -1,7 +1,10 @@
 //! Capytaine results read directly: the dataset that
 //! `capytaine.assemble_dataset` (or `BEMSolver.fill_dataset`) builds, saved
 //! as netCDF-4 / HDF5 by `capytaine.io.xarray.save_dataset_as_netcdf` or as
-//! netCDF-3 by xarray, read with the pure-Rust `netcdf-reader` crate.
+//! netCDF-3 by xarray, read with the pure-Rust `netcdf-reader` crate
+//! ([`import_netcdf`]); or the same dataset's arrays handed over in memory
+//! ([`Dataset`], [`import_dataset`]: Python's `liftsim` passes an
+//! `xarray.Dataset` this way, without writing a file).
 //!
 //! # What is read
 //! * complex variables are stored split along a `complex` dimension whose
@@ -60,6 +63,38 @@ const FREQUENCY_DIMS: [&str; 5] = ["omega", "period", "freq", "wavenumber", "wav
 /// Names of the rigid-body DOFs in Capytaine, in liftsim's order.
 const RIGID_DOFS: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 
+/// Where a dataset's variables come from: a netCDF file ([`Nc`]) or
+/// arrays handed over in memory ([`Dataset`]).
+trait Source {
+    /// The source's name in messages (the file).
+    fn name(&self) -> &str;
+    /// Whether the variable (or coordinate) exists.
+    fn has(&self, var: &str) -> bool;
+    /// A numeric variable as f64 with its dimension names.
+    fn var(&self, var: &str) -> Result<Var, Error>;
+    /// A variable of names (a string coordinate).
+    fn strings(&self, var: &str) -> Result<Vec<String>, Error>;
+
+    /// A scalar (or one-value) variable, if present.
+    fn scalar(&self, var: &str) -> Result<Option<f64>, Error> {
+        if !self.has(var) {
+            return Ok(None);
+        }
+        let v = self.var(var)?;
+        if v.data.len() != 1 {
+            return Err(Error::netcdf(
+                self.name(),
+                format!(
+                    "{var} has {} values (dims {:?}): liftsim reads a dataset with one",
+                    v.data.len(),
+                    v.dims
+                ),
+            ));
+        }
+        Ok(v.data.iter().next().copied())
+    }
+}
+
 struct Nc<'a> {
     file: &'a NcFile,
     name: &'a str,
@@ -72,7 +107,11 @@ struct Var {
     data: ArrayD<f64>,
 }
 
-impl Nc<'_> {
+impl Source for Nc<'_> {
+    fn name(&self) -> &str {
+        self.name
+    }
+
     fn has(&self, var: &str) -> bool {
         self.file.variable(var).is_ok()
     }
@@ -99,25 +138,112 @@ impl Nc<'_> {
             .read_variable_as_strings(var)
             .map_err(|e| Error::netcdf(self.name, format!("variable {var:?} (names): {e}")))
     }
+}
 
-    /// A scalar (or one-value) variable, if present.
-    fn scalar(&self, var: &str) -> Result<Option<f64>, Error> {
-        if !self.has(var) {
-            return Ok(None);
-        }
-        let v = self.var(var)?;
-        if v.data.len() != 1 {
-            return Err(Error::netcdf(
-                self.name,
-                format!(
-                    "{var} has {} values (dims {:?}): liftsim reads a dataset with one",
-                    v.data.len(),
-                    v.dims
-                ),
-            ));
-        }
-        Ok(v.data.iter().next().copied())
+/// One variable of a [`Dataset`] held in memory.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DatasetVariable {
+    /// Numbers: the dimension names, the shape (one length per dimension)
+    /// and the values in row-major (C) order. A complex variable is split
+    /// along a last dimension `complex` (coordinate `["re", "im"]`), as
+    /// Capytaine saves it.
+    Numbers {
+        /// Dimension names.
+        dims: Vec<String>,
+        /// Length of each dimension.
+        shape: Vec<usize>,
+        /// The values, row-major.
+        values: Vec<f64>,
+    },
+    /// Names (a string coordinate such as `radiating_dof` or `complex`).
+    Names(Vec<String>),
+}
+
+/// A Capytaine dataset held in memory: its variables and coordinates by
+/// name, with the names and dimensions that [`import_netcdf`] reads from
+/// a file (module doc). Built by a caller that has the dataset's arrays
+/// (Python's `liftsim.vessel_from_capytaine` from an `xarray.Dataset`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Dataset {
+    /// The dataset's name in messages.
+    pub name: String,
+    /// Variables and coordinates by name.
+    pub variables: std::collections::BTreeMap<String, DatasetVariable>,
+}
+
+impl Source for Dataset {
+    fn name(&self) -> &str {
+        &self.name
     }
+
+    fn has(&self, var: &str) -> bool {
+        self.variables.contains_key(var)
+    }
+
+    fn var(&self, var: &str) -> Result<Var, Error> {
+        match self.variables.get(var) {
+            Some(DatasetVariable::Numbers {
+                dims,
+                shape,
+                values,
+            }) => {
+                if dims.len() != shape.len() {
+                    return Err(Error::netcdf(
+                        &self.name,
+                        format!(
+                            "variable {var:?}: {} dimension names {dims:?} for a shape {shape:?}",
+                            dims.len()
+                        ),
+                    ));
+                }
+                let data = ArrayD::from_shape_vec(ndarray::IxDyn(shape), values.clone()).map_err(
+                    |e| {
+                        Error::netcdf(
+                            &self.name,
+                            format!(
+                                "variable {var:?}: {} values do not fill the shape {shape:?}: {e}",
+                                values.len()
+                            ),
+                        )
+                    },
+                )?;
+                Ok(Var {
+                    name: var.to_string(),
+                    dims: dims.clone(),
+                    data,
+                })
+            }
+            Some(DatasetVariable::Names(_)) => Err(Error::netcdf(
+                &self.name,
+                format!("variable {var:?} holds names where numbers are needed"),
+            )),
+            None => Err(Error::netcdf(
+                &self.name,
+                format!("no variable {var:?} in the dataset"),
+            )),
+        }
+    }
+
+    fn strings(&self, var: &str) -> Result<Vec<String>, Error> {
+        match self.variables.get(var) {
+            Some(DatasetVariable::Names(n)) => Ok(n.clone()),
+            Some(DatasetVariable::Numbers { .. }) => Err(Error::netcdf(
+                &self.name,
+                format!("variable {var:?} (names): holds numbers, not names"),
+            )),
+            None => Err(Error::netcdf(
+                &self.name,
+                format!("no variable {var:?} (names) in the dataset"),
+            )),
+        }
+    }
+}
+
+/// Reads a Capytaine dataset held in memory ([`Dataset`]), exactly as
+/// [`import_netcdf`] reads one from a file; the provenance's format is
+/// [`Format::CapytaineDataset`].
+pub fn import_dataset(dataset: &Dataset, options: &ImportOptions) -> Result<ImportedTable, Error> {
+    import_source(dataset, options, Format::CapytaineDataset)
 }
 
 impl Var {
@@ -188,13 +314,22 @@ pub fn import_netcdf_bytes(
     source_name: &str,
     options: &ImportOptions,
 ) -> Result<ImportedTable, Error> {
-    let src = source_name;
     let file = NcFile::from_vec(bytes)
-        .map_err(|e| Error::netcdf(src, format!("not a readable netCDF file: {e}")))?;
+        .map_err(|e| Error::netcdf(source_name, format!("not a readable netCDF file: {e}")))?;
     let nc = Nc {
         file: &file,
-        name: src,
+        name: source_name,
     };
+    import_source(&nc, options, Format::CapytaineNetcdf)
+}
+
+/// The dataset of `nc` -> liftsim's RAO table.
+fn import_source(
+    nc: &dyn Source,
+    options: &ImportOptions,
+    format: Format,
+) -> Result<ImportedTable, Error> {
+    let src = nc.name();
     let mut notes = Vec::new();
 
     // Complex split.
@@ -574,7 +709,7 @@ pub fn import_netcdf_bytes(
     }
     let provenance = Provenance {
         file: src.to_string(),
-        format: Format::CapytaineNetcdf,
+        format,
         companions: Vec::new(),
         ulen_m: None,
         period_column: None,

@@ -365,6 +365,9 @@ pub enum Format {
     Wamit4,
     /// Capytaine dataset (`.nc`, netCDF-3 or netCDF-4).
     CapytaineNetcdf,
+    /// Capytaine dataset handed over in memory (its arrays, e.g. from
+    /// Python's xarray), read as [`Format::CapytaineNetcdf`].
+    CapytaineDataset,
 }
 
 impl fmt::Display for Format {
@@ -373,6 +376,7 @@ impl fmt::Display for Format {
             Format::LiftsimJson => "liftsim JSON",
             Format::Wamit4 => "WAMIT .4 motion RAOs",
             Format::CapytaineNetcdf => "Capytaine netCDF dataset",
+            Format::CapytaineDataset => "Capytaine dataset (in memory)",
         })
     }
 }

@@ -88,7 +88,8 @@ pub(crate) fn parse_point(s: &str) -> Result<[f64; 3], String> {
     Ok(p)
 }
 
-fn load(args: &RaoArgs) -> Result<ImportedTable, Error> {
+/// Reads `args.file` with the import options of `args`.
+pub fn load(args: &RaoArgs) -> Result<ImportedTable, Error> {
     Ok(vessel_rao::import_table(
         &args.file,
         &args.import.options(),
@@ -117,8 +118,9 @@ pub fn run(args: &RaoArgs, out: &mut dyn Write) -> Result<(), Error> {
     Ok(())
 }
 
-/// The RAOs as CSV: at `--omega`, else at every tabulated frequency.
-fn write_table(args: &RaoArgs, imported: &ImportedTable, out: &mut dyn Write) -> Result<(), Error> {
+/// The RAOs of `imported` as CSV: at `--omega`, else at every tabulated
+/// frequency (`args.file` and the import options are not used here).
+pub fn write_table(args: &RaoArgs, imported: &ImportedTable, out: &mut dyn Write) -> Result<(), Error> {
     let table = &imported.table;
     // Up front, so that an uncovered heading prints nothing on stdout.
     table.check_heading_deg(args.heading)?;

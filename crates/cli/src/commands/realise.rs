@@ -41,6 +41,34 @@ pub struct RealiseArgs {
 
 /// Runs `liftsim realise`: CSV to `out`, Hm0 and Hs to stderr.
 pub fn run(args: &RealiseArgs, out: &mut dyn Write) -> Result<(), Error> {
+    writeln!(out, "t_s,elevation_up_m")?;
+    let r = realise_each(args, &mut |t, e| Ok(writeln!(out, "{t},{e}")?))?;
+    eprintln!(
+        "sample Hm0 = 4 sqrt(variance) = {:.4} m over {} samples; target Hs = {} m",
+        r.hm0_m, r.samples, r.hs_m
+    );
+    Ok(())
+}
+
+/// What a realisation's record holds besides its samples.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RecordStats {
+    /// Number of samples.
+    pub samples: u64,
+    /// The sample's `Hm0 = 4 sqrt(variance)`, m.
+    pub hm0_m: f64,
+    /// The sea state's target Hs, m.
+    pub hs_m: f64,
+}
+
+/// Validates `args` (errors name the argument and its allowed range) and
+/// hands each sample `(t_s, elevation_up_m)` of the record to `sample` in
+/// time order: what `liftsim realise` prints, and what Python's
+/// `liftsim.realise` returns.
+pub fn realise_each(
+    args: &RealiseArgs,
+    sample: &mut dyn FnMut(f64, f64) -> Result<(), Error>,
+) -> Result<RecordStats, Error> {
     let (spectrum, lo, hi) = args.sea.spectrum_and_band()?;
     let max_n = waves::realisation::MAX_COMPONENTS as i64;
     if !(1..=max_n).contains(&args.components) {
@@ -78,7 +106,6 @@ pub fn run(args: &RealiseArgs, out: &mut dyn Write) -> Result<(), Error> {
         .water_depth_m(args.depth)
         .build()?;
     let mut ev = FixedPointEvaluator::new(&field, Vec3::<Ned>::zeros(), 0.0, dt)?;
-    writeln!(out, "t_s,elevation_up_m")?;
     // Welford's running mean and variance.
     let (mut mean, mut m2) = (0.0, 0.0);
     let n = samples as u64;
@@ -87,16 +114,15 @@ pub fn run(args: &RealiseArgs, out: &mut dyn Write) -> Result<(), Error> {
             ev.advance();
         }
         let e = ev.surface().elevation_up_m;
-        writeln!(out, "{},{e}", ev.time_s())?;
+        sample(ev.time_s(), e)?;
         let k = (i + 1) as f64;
         let d = e - mean;
         mean += d / k;
         m2 += d * (e - mean);
     }
-    let hm0 = 4.0 * (m2 / n as f64).sqrt();
-    eprintln!(
-        "sample Hm0 = 4 sqrt(variance) = {hm0:.4} m over {n} samples; target Hs = {} m",
-        spectrum.hs_m()
-    );
-    Ok(())
+    Ok(RecordStats {
+        samples: n,
+        hm0_m: 4.0 * (m2 / n as f64).sqrt(),
+        hs_m: spectrum.hs_m(),
+    })
 }

@@ -16,6 +16,7 @@
 //!
 //! Nothing in the loop allocates: the recorder's buffer is sized up front.
 
+use std::ops::ControlFlow;
 use std::time::Instant as WallClock;
 
 use control::ControlReport;
@@ -361,8 +362,24 @@ impl<M: Models> Engine<M> {
     /// Runs to the end. `progress` is called now and then with the fraction
     /// done.
     pub fn run(
-        mut self,
+        self,
         progress: &mut dyn FnMut(f64),
+    ) -> Result<RunOutput<<M::Controller as Controller>::Report>, Error> {
+        self.run_until(&mut |f| {
+            progress(f);
+            ControlFlow::Continue(())
+        })
+    }
+
+    /// As [`Engine::run`], and `progress` (called every 1 % of the steps
+    /// and at the end, with the fraction done) may stop the run by
+    /// returning [`ControlFlow::Break`]: the run then ends with
+    /// [`Error::Interrupted`]. A controller's
+    /// [`Controller::stop_requested`] ends it with
+    /// [`Error::ControllerStopped`].
+    pub fn run_until(
+        mut self,
+        progress: &mut dyn FnMut(f64) -> ControlFlow<()>,
     ) -> Result<RunOutput<<M::Controller as Controller>::Report>, Error> {
         let wall = WallClock::now();
         let dt = self.dt_s;
@@ -435,6 +452,9 @@ impl<M: Models> Engine<M> {
             }
             let meas = self.sensors.measure(&truth);
             let cmd = self.controller.update(t, &meas, &op);
+            if self.controller.stop_requested() {
+                return Err(Error::ControllerStopped { t_s: t });
+            }
             winch = if self.velocity_feedforward {
                 WinchCommand {
                     payout_ref_m: cmd.payout_ref_m,
@@ -555,11 +575,19 @@ impl<M: Models> Engine<M> {
                     self.prescribed.refresh_sea(&mut cur);
                 }
             }
-            if (n + 1) % progress_every == 0 {
-                progress((n + 1) as f64 / self.n_steps as f64);
+            if (n + 1) % progress_every == 0
+                && progress((n + 1) as f64 / self.n_steps as f64).is_break()
+            {
+                return Err(Error::Interrupted {
+                    t_s: (n + 1) as f64 * dt,
+                });
             }
         }
-        progress(1.0);
+        if progress(1.0).is_break() {
+            return Err(Error::Interrupted {
+                t_s: self.n_steps as f64 * dt,
+            });
+        }
         let wall_seconds = wall.elapsed().as_secs_f64();
         Ok(RunOutput {
             samples,
