@@ -1,13 +1,14 @@
-//! The whole reference lowering (issue 6, "Speed"): the bundled
+//! The whole reference lowering (docs/performance.md): the bundled
 //! `thesis-ss5` scenario (Pierson-Moskowitz Hs 3 m, 200 wave components,
 //! RAO vessel, fixed crane tip, elastic wire, winch, splash-zone hydro)
 //! run for 300 s simulated at the accuracy-validated time step 0.01 s
-//! (`crates/testkit/tests/it/time_step.rs`, docs/performance.md) with `none`, `wave-sync` and
-//! `heave` control, and with `none` at 0.005 s for comparison; and `none`
-//! at 0.01 s with the old exact re-anchoring every 10 steps
+//! (`crates/testkit/tests/it/time_step.rs`, docs/performance.md) with
+//! `none`, `wave-sync` and `heave` control, and with `none` at 0.005 s for
+//! comparison; and `none`
+//! at 0.01 s with an exact re-anchoring every 10 steps
 //! (`..._anchor_every_10`) and with the incremental anchor moved every
 //! step (`..._anchor_every_1`) against the default (incremental, every 2
-//! steps; engine/anchor.rs).
+//! steps; crates/waves/src/probe/anchor.rs).
 //!
 //! Scenario loading, wave realisation, RAO interpolation and engine
 //! construction are outside the timed part: each iteration times one
@@ -40,8 +41,9 @@ fn scenario(mode: &str, dt_s: f64) -> Scenario {
 }
 
 /// The engine for `s`; with `anchor_interval` the wave anchor is moved
-/// exactly every that many steps (the scheme before the following anchor,
-/// for comparison) instead of following the payload every step.
+/// exactly every that many steps (an alternative to the anchor that
+/// follows the payload, to measure its cost) instead of following the
+/// payload every step.
 fn engine(s: &Scenario, anchor_interval: Option<u32>) -> Engine<Stock> {
     let (mut setup, metrics) = engine_setup(s).expect("engine setup");
     if let Some(k) = anchor_interval {

@@ -5,23 +5,26 @@
 //! where there is one, and the option.
 
 use std::path::PathBuf;
-use std::process::Command;
 
-fn data(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../data/vessels")
-        .join(name)
+use liftsim_testkit::cli::{run_cli, run_cli_ok, stderr};
+use liftsim_testkit::models::vessel_file as data;
+
+const BIN: &str = env!("CARGO_BIN_EXE_liftsim");
+
+/// Runs `liftsim` with `args`, expecting exit code 2; its stderr.
+fn refused(args: &[&str]) -> String {
+    let o = run_cli(BIN, args);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    stderr(&o)
 }
 
+/// Runs `liftsim` with `args`: exit code, stdout, stderr.
 fn liftsim(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_liftsim"))
-        .args(args)
-        .output()
-        .expect("run liftsim");
+    let o = run_cli(BIN, args);
     (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        stderr(&o),
     )
 }
 
@@ -32,16 +35,18 @@ fn fields(line: &str) -> Vec<String> {
 #[test]
 fn single_frequency_rows_match_the_library() {
     let file = data("construction_vessel.json");
-    let (code, out, err) = liftsim(&[
-        "rao",
-        file.to_str().unwrap(),
-        "--omega",
-        "0.6",
-        "--heading",
-        "120",
-        "--point=-5,20,-25",
-    ]);
-    assert_eq!(code, 0, "stderr: {err}");
+    let out = run_cli_ok(
+        BIN,
+        &[
+            "rao",
+            file.to_str().unwrap(),
+            "--omega",
+            "0.6",
+            "--heading",
+            "120",
+            "--point=-5,20,-25",
+        ],
+    );
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines[0], "dof,unit,amplitude,phase_deg,re,im");
     assert_eq!(lines.len(), 8, "header, six DOFs, point_up:\n{out}");
@@ -68,8 +73,7 @@ fn single_frequency_rows_match_the_library() {
 #[test]
 fn curve_as_csv_from_a_wamit_file() {
     let file = data("cargo_barge.4");
-    let (code, out, err) = liftsim(&["rao", file.to_str().unwrap(), "--heading", "90"]);
-    assert_eq!(code, 0, "stderr: {err}");
+    let out = run_cli_ok(BIN, &["rao", file.to_str().unwrap(), "--heading", "90"]);
     let lines: Vec<&str> = out.lines().collect();
     let header = fields(lines[0]);
     assert_eq!(header[0], "omega_rad_s");
@@ -85,16 +89,13 @@ fn curve_as_csv_from_a_wamit_file() {
 
 #[test]
 fn errors_exit_2_with_a_message() {
-    let (code, _, err) = liftsim(&["rao", "/nonexistent/vessel.json"]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", "/nonexistent/vessel.json"]);
     assert!(err.contains("/nonexistent/vessel.json"), "{err}");
     let file = data("construction_vessel.json");
     let f = file.to_str().unwrap();
-    let (code, _, err) = liftsim(&["rao", f, "--omega", "-1"]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", f, "--omega", "-1"]);
     assert!(err.contains("--omega"), "{err}");
-    let (code, _, err) = liftsim(&["rao", f, "--point", "1,2"]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", f, "--point", "1,2"]);
     assert!(err.contains("x,y,z"), "{err}");
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.4");
@@ -103,16 +104,14 @@ fn errors_exit_2_with_a_message() {
         "10.0 0.0 1 1.0 0.0 1.0 0.0\n10.0 0.0 1 1.0 0.0 1.0 0.0\n",
     )
     .unwrap();
-    let (code, _, err) = liftsim(&["rao", bad.to_str().unwrap()]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", bad.to_str().unwrap()]);
     assert!(
         err.contains("bad.4:2:") && err.contains("duplicated row"),
         "{err}"
     );
     let txt = dir.path().join("vessel.txt");
     std::fs::write(&txt, "x").unwrap();
-    let (code, _, err) = liftsim(&["rao", txt.to_str().unwrap()]);
-    assert_eq!(code, 2);
+    let err = refused(&["rao", txt.to_str().unwrap()]);
     assert!(err.contains("extension"), "{err}");
 }
 
@@ -167,7 +166,7 @@ impl Run {
 }
 
 /// Exit 2, one line on stderr, no panic, no stdout, every needle present.
-fn refused(r: (i32, String, String), needles: &[&str]) -> String {
+fn refused_with(r: (i32, String, String), needles: &[&str]) -> String {
     let (code, out, err) = r;
     assert_eq!(code, 2, "stderr: {err}");
     assert!(!err.contains("panicked"), "{err}");
@@ -311,7 +310,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
     // ulen_m: the user's value (no line), the .out's (its line), and a
     // ULEN that the long-wave check shows to be wrong.
     let run = Run::new(&base);
-    refused(
+    refused_with(
         run.rao(&["--ulen", "0"]),
         &[
             &v4(&run),
@@ -320,12 +319,12 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
         ],
     );
     let run = Run::new(&base).with("out", " Gravity:   9.80665     Length scale:  -2.0\n");
-    refused(
+    refused_with(
         run.rao(&[]),
         &["v.out:1:", "ULEN = -2 m", "[option `ulen_m`, --ulen]"],
     );
     let run = Run::new(&base);
-    refused(
+    refused_with(
         run.rao(&["--ulen", "0.1"]),
         &[
             &v4(&run),
@@ -340,7 +339,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
     // .cfg's IPEROUT out of range (its line).
     let run = Run::new(&base);
     let line = line_of(&base, "-1.0");
-    refused(
+    refused_with(
         run.rao(&["--ulen", "2", "--period-column", "frequency"]),
         &[
             &format!("v.4:{line}: first column -1: must be >= 0 when it is the frequency"),
@@ -360,7 +359,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
         })
         .collect();
     let run = Run::new(&freq_first);
-    refused(
+    refused_with(
         run.rao(&["--ulen", "2"]),
         &[
             &v4(&run),
@@ -372,7 +371,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
     let (code, _, err) = run.rao(&["--ulen", "2", "--period-column", "frequency"]);
     assert_eq!(code, 0, "read as frequency it loads: {err}");
     let run = Run::new(&base).with("cfg", "IPEROUT = 7\n");
-    refused(
+    refused_with(
         run.rao(&[]),
         &[
             "v.cfg:1:",
@@ -388,7 +387,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
     let run = Run::new(&with_header);
     let (code, _, err) = run.rao(&["--ulen", "2"]);
     assert_eq!(code, 0, "a leading text line is a header: {err}");
-    refused(
+    refused_with(
         run.rao(&["--ulen", "2", "--header-lines", "0"]),
         &[
             "v.4:1:",
@@ -396,7 +395,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
             "[option `header_lines`, --header-lines]",
         ],
     );
-    refused(
+    refused_with(
         run.rao(&["--header-lines", "100000"]),
         &[
             &v4(&run),
@@ -405,7 +404,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
         ],
     );
     let run = Run::new(&base).with("cfg", "NUMHDR = 3\n");
-    refused(
+    refused_with(
         run.rao(&[]),
         &[
             "v.cfg:1:",
@@ -423,7 +422,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
         .cloned()
         .collect();
     let run = Run::new(&no_roll);
-    refused(
+    refused_with(
         run.rao(&["--ulen", "2"]),
         &[
             "v.4:1:",
@@ -439,7 +438,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
     ]);
     assert_eq!(code, 0, "roll declared unsolved is zero: {err}");
     let run = Run::new(&base);
-    let err = refused(
+    let err = refused_with(
         run.rao(&[
             "--ulen",
             "2",
@@ -467,7 +466,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
     let mut one_missing = base.clone();
     one_missing.remove(27); // PER = 10, BETA = 90, I = 4
     let run = Run::new(&one_missing);
-    refused(
+    refused_with(
         run.rao(&["--ulen", "2"]),
         &[
             "v.4:25:",
@@ -481,7 +480,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
         "out",
         " Gravity:   9.80665     Length scale:  2.0\n XBODY =    0.0000 YBODY =    0.0000 ZBODY =    0.0000 PHIBODY =  30.0\n",
     );
-    refused(
+    refused_with(
         run.rao(&[]),
         &[
             "v.out:2:",
@@ -492,7 +491,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
 
     // water_depth_m: the user's (no line) and the .out's (its line).
     let run = Run::new(&base);
-    refused(
+    refused_with(
         run.rao(&["--ulen", "2", "--water-depth", "-5"]),
         &[
             &v4(&run),
@@ -501,7 +500,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
         ],
     );
     let run = Run::new(&base).with("out", " Water depth:   -5.0\n");
-    refused(
+    refused_with(
         run.rao(&["--ulen", "2"]),
         &[
             &v4(&run),
@@ -528,7 +527,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
         .collect();
     assert_ne!(flipped, base);
     let run = Run::new(&flipped);
-    refused(
+    refused_with(
         run.rao(&["--ulen", "2"]),
         &[
             &v4(&run),
@@ -544,7 +543,7 @@ fn every_refused_option_exits_2_naming_file_line_and_option() {
 
     // mirror_port_starboard: mirroring a table with both sides.
     let both = data("construction_vessel.json");
-    refused(
+    refused_with(
         liftsim(&["rao", both.to_str().unwrap(), "--mirror", "true"]),
         &[
             "construction_vessel.json: mirror_port_starboard is set but headings",
@@ -576,7 +575,7 @@ fn capytaine_refusals_name_the_file_and_option() {
     let (code, out, err) = liftsim(&["rao", f, "--info"]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("(Capytaine netCDF dataset)"), "{out}");
-    refused(
+    refused_with(
         liftsim(&["rao", f, "--water-depth", "0"]),
         &[
             "small_barge.nc",
@@ -593,7 +592,7 @@ fn a_heading_outside_a_one_heading_table_is_one_error_and_no_output() {
     for extra in [&[][..], &["--omega", "0.5"][..]] {
         let mut a = vec!["rao", f, "--heading", "150"];
         a.extend_from_slice(extra);
-        refused(
+        refused_with(
             liftsim(&a),
             &[
                 "one_heading.4: heading 150 deg is outside the headings the table covers (180 deg; tolerance 5 deg)",

@@ -3,6 +3,7 @@
 
 mod compensator;
 mod compensator_figures;
+mod composition;
 mod control_compensation;
 mod control_transfer_sway;
 mod engine;

@@ -3,7 +3,6 @@
 
 mod common;
 mod compensator;
-mod composition;
 mod energy;
 mod slack_drive;
 mod wire_and_modes;
