@@ -1,7 +1,7 @@
 //! The CLI's error type. Every crate's error enum is wrapped here with
 //! `#[from]`, so `?` carries it up to `main`, which prints it to stderr on
-//! one line and exits with [`Error::exit_code`] (2, or 1 when the outputs of
-//! `liftsim windows` cannot be written).
+//! one line ([`one_line`]) and exits with [`Error::exit_code`] (2, or 1
+//! when the outputs of `liftsim windows` cannot be written).
 
 use std::path::PathBuf;
 
@@ -87,4 +87,20 @@ impl Error {
             source,
         }
     }
+}
+
+/// An error and its sources on one line, as `liftsim` prints it after
+/// `error: `: each source's text is appended after `: ` unless the text
+/// so far holds it already.
+pub fn one_line(e: &dyn std::error::Error) -> String {
+    let mut msg = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        let s_text = s.to_string();
+        if !msg.contains(&s_text) {
+            msg.push_str(&format!(": {s_text}"));
+        }
+        source = s.source();
+    }
+    msg
 }

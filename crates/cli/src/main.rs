@@ -24,16 +24,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            let mut msg = format!("error: {e}");
-            let mut source = std::error::Error::source(&e);
-            while let Some(s) = source {
-                let s_text = s.to_string();
-                if !msg.contains(&s_text) {
-                    msg.push_str(&format!(": {s_text}"));
-                }
-                source = s.source();
-            }
-            eprintln!("{msg}");
+            eprintln!("error: {}", liftsim::error::one_line(&e));
             ExitCode::from(e.exit_code())
         }
     }

@@ -197,8 +197,8 @@ impl Source for Dataset {
                         ),
                     ));
                 }
-                let data = ArrayD::from_shape_vec(ndarray::IxDyn(shape), values.clone()).map_err(
-                    |e| {
+                let data =
+                    ArrayD::from_shape_vec(ndarray::IxDyn(shape), values.clone()).map_err(|e| {
                         Error::netcdf(
                             &self.name,
                             format!(
@@ -206,8 +206,7 @@ impl Source for Dataset {
                                 values.len()
                             ),
                         )
-                    },
-                )?;
+                    })?;
                 Ok(Var {
                     name: var.to_string(),
                     dims: dims.clone(),

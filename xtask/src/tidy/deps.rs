@@ -10,7 +10,9 @@
 //! * `sim-runner` depends on `liftsim-core` and the physics crates only
 //!   (dev: also `liftsim-validation`);
 //! * nothing depends on the CLI crate `liftsim`, not even as a
-//!   dev-dependency;
+//!   dev-dependency, but the Python binding [`BINDING`], the other front
+//!   end, which calls the CLI's subcommands (`spectrum`, `realise`,
+//!   `rao`) with Python's arguments;
 //! * `liftsim-testkit` is only ever a dev-dependency;
 //! * `sim-runner`'s normal dependency tree holds none of
 //!   [`ENGINE_BANNED`] (the front ends' crates).
@@ -34,6 +36,8 @@ const VALIDATION: &str = "liftsim-validation";
 const ENGINE: &str = "sim-runner";
 const CLI: &str = "liftsim";
 const TESTKIT: &str = "liftsim-testkit";
+/// The Python binding (`crates/liftsim-py`).
+pub const BINDING: &str = "liftsim-py";
 
 /// Crates that belong to the front ends, never to the engine's tree.
 pub const ENGINE_BANNED: [&str; 5] = ["clap", "toml", "csv", "plotters", "indicatif"];
@@ -142,8 +146,10 @@ fn line_of(text: &str, table: &str, key: &str) -> usize {
 /// Why `package` may not depend on the liftsim crate `dep` as `kind`.
 fn forbidden(package: &str, dep: &str, kind: Kind) -> Option<String> {
     let dev = kind == Kind::Dev;
-    if dep == CLI {
-        return Some("nothing depends on the CLI crate `liftsim`, not even a test".into());
+    if dep == CLI && !(package == BINDING && kind == Kind::Normal) {
+        return Some("nothing but the Python binding depends on the CLI crate `liftsim`, not even a test"
+                .into(),
+        );
     }
     if dep == TESTKIT && !dev {
         return Some("`liftsim-testkit` is test support: a dev-dependency only".into());
@@ -369,6 +375,16 @@ mod tests {
         let f = failures(&w);
         assert_eq!(f.len(), 1, "{f:?}");
         assert!(f[0].contains("CLI crate"), "{f:?}");
+    }
+
+    #[test]
+    fn only_the_python_binding_may_depend_on_the_cli() {
+        let cli = "[dependencies]\nliftsim = { path = \"../cli\" }\n";
+        let ok = workspace(vec![manifest("liftsim-py", BINDING, cli)]);
+        assert!(failures(&ok).is_empty(), "{:?}", failures(&ok));
+        let dev = "[dev-dependencies]\nliftsim = { path = \"../cli\" }\n";
+        let f = failures(&workspace(vec![manifest("liftsim-py", BINDING, dev)]));
+        assert_eq!(f.len(), 1, "{f:?}");
     }
 
     #[test]

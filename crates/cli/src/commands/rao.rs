@@ -120,7 +120,11 @@ pub fn run(args: &RaoArgs, out: &mut dyn Write) -> Result<(), Error> {
 
 /// The RAOs of `imported` as CSV: at `--omega`, else at every tabulated
 /// frequency (`args.file` and the import options are not used here).
-pub fn write_table(args: &RaoArgs, imported: &ImportedTable, out: &mut dyn Write) -> Result<(), Error> {
+pub fn write_table(
+    args: &RaoArgs,
+    imported: &ImportedTable,
+    out: &mut dyn Write,
+) -> Result<(), Error> {
     let table = &imported.table;
     // Up front, so that an uncovered heading prints nothing on stdout.
     table.check_heading_deg(args.heading)?;
