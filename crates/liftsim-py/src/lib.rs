@@ -6,7 +6,8 @@
 //!
 //! * [`scenario_arg`]: a scenario given as a bundled name, a path or a
 //!   dict, and the `set` overrides.
-//! * [`run`]: `run` and `check`, the [`run::NativeRun`] a run returns.
+//! * [`run`]: `run`, `check`, `scenarios` and `data_dir`, the
+//!   [`run::NativeRun`] a run returns.
 //! * [`controller`]: a Python object as the engine's controller.
 //! * [`progress`]: the progress callback, Ctrl-C and the GIL.
 //! * [`campaign`]: the campaign library the binding calls (one module, so
@@ -43,6 +44,7 @@ fn _liftsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::check, m)?)?;
     m.add_function(wrap_pyfunction!(run::scenarios, m)?)?;
+    m.add_function(wrap_pyfunction!(run::data_dir, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::merge, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::read_table, m)?)?;

@@ -210,3 +210,11 @@ pub fn scenarios() -> Vec<(String, String)> {
         .map(|b| (b.name, b.description))
         .collect()
 }
+
+/// The bundled data directory (`scenarios/`, `vessels/`, `campaigns/`),
+/// as `liftsim` finds it (`$LIFTSIM_DATA`, else the data embedded in the
+/// module, written out under the user's cache).
+#[pyfunction]
+pub fn data_dir() -> PathBuf {
+    liftsim_scenario::data_dir()
+}

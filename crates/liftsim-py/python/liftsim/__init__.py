@@ -39,6 +39,7 @@ __all__ = [
     "ScenarioError",
     "Vessel",
     "check",
+    "data_dir",
     "merge",
     "rao",
     "realise",
@@ -104,6 +105,13 @@ class _Bar:
 def scenarios() -> Dict[str, str]:
     """The bundled scenarios, name -> description (``liftsim scenarios``)."""
     return dict(_liftsim.scenarios())
+
+
+def data_dir() -> Path:
+    """The bundled data directory: ``scenarios/``, ``vessels/`` and
+    ``campaigns/`` (``$LIFTSIM_DATA`` if set, else the data embedded in
+    the package, written out once under the user's cache)."""
+    return Path(_liftsim.data_dir())
 
 
 def check(scenario: ScenarioLike, set: SetLike = None) -> Dict[str, Any]:
@@ -218,8 +226,8 @@ def run(
     with the vessel at rest, m), ``mode`` and ``feedforward`` (the
     scenario's ``[control]``). With ``feedforward = "velocity"`` the winch
     takes the rate and acceleration commands as feed-forward. The
-    scenario's winch limits belong to its own controller: a Python
-    controller's commands go to the winch as returned. An exception raised
+    stock controller shapes its reference to the ``[winch]`` limits; a
+    Python controller's commands reach the winch as returned. An exception raised
     in ``step`` stops the run and is raised again here, with its
     traceback.
 
