@@ -14,9 +14,8 @@ use liftsim_scenario::{FileCheck, Scenario};
 
 use crate::error::{Error, Result};
 
-/// The name a scenario given as a dict has in messages and in
-/// `summary.json`'s `scenario.file` (relative RAO paths in it are taken
-/// relative to the working directory).
+/// The file name a scenario given as a dict has in messages (relative
+/// RAO paths in it are taken relative to the working directory).
 pub const DICT_FILE: &str = "<dict>";
 
 /// A scenario argument.

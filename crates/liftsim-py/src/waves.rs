@@ -117,12 +117,18 @@ pub fn parse_args<A: Args + FromArgMatches>(argv: &[String]) -> Result<A> {
     A::from_arg_matches(&matches).map_err(clap_error)
 }
 
-/// clap's message, first line only (no usage), with Python's keywords.
+/// clap's message on one line without the usage and help lines, with
+/// Python's keywords.
 fn clap_error(e: clap::Error) -> Error {
     let text = e.render().to_string();
-    let first = text.lines().next().unwrap_or_default();
+    let lines: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.is_empty() && !l.starts_with("Usage:"))
+        .collect();
+    let one = lines.join(" ");
     Error::Argument(python_argument_names(
-        first.strip_prefix("error: ").unwrap_or(first),
+        one.strip_prefix("error: ").unwrap_or(&one),
     ))
 }
 

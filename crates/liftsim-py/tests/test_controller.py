@@ -16,7 +16,7 @@ HEAVE = {"control.mode": "heave"}
 class Heave:
     """The `heave` law of crate control (law.rs, `Mode::Heave`) with the
     stock winch reference passed through (no limits): pay out the tip's
-    motion relative to its first measured height; the acceleration
+    motion relative to its height with the vessel at rest; the acceleration
     feed-forward is the backward difference of the rate."""
 
     def __init__(self):
@@ -28,11 +28,10 @@ class Heave:
     def start(self, context):
         self.context = context
         self.dt_s = context["dt_s"]
+        self.tip_ref_m = context["tip_rest_up_m"]
 
     def step(self, t_s, m):
         self.calls += 1
-        if self.tip_ref_m is None:
-            self.tip_ref_m = m["tip_up_m"]
         p = m["operator_payout_m"] + (m["tip_up_m"] - self.tip_ref_m)
         v = m["operator_payout_rate_m_s"] + m["tip_rate_up_m_s"]
         a = 0.0 if self.v_prev is None else (v - self.v_prev) / self.dt_s
@@ -52,7 +51,7 @@ def numbers(d, prefix=""):
 
 
 def max_relative_difference(a, b, skip=("wall_seconds", "realtime_factor")):
-    worst = (0.0, None)
+    worst = (0.0, "")
     for k in a:
         if k in skip:
             continue
@@ -106,7 +105,7 @@ def test_an_exception_in_step_stops_the_run_with_its_traceback():
         def step(self, t_s, m):
             if t_s > 0.5:
                 return self.broken_law(t_s)
-            return {"payout_ref_m": 0.0, "payout_rate_ref_m_s": 0.0}
+            return {"payout_ref_m": m["operator_payout_m"], "payout_rate_ref_m_s": 0.0}
 
         def broken_law(self, t_s):
             raise ZeroDivisionError(f"law failed at {t_s}")

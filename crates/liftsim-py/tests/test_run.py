@@ -114,7 +114,10 @@ def test_timeseries_without_pandas_is_a_dict_of_arrays(monkeypatch, py_run):
 def test_a_path_a_dict_and_set_lists_give_the_same_run(root, py_run):
     path = root / "data" / "scenarios" / f"{SCENARIO}.toml"
     by_path = liftsim.run(path, set=SHORT_SETS, progress=False)
-    assert same(without_timing(by_path.summary), without_timing(py_run.summary))
+    a, b = without_timing(by_path.summary), without_timing(py_run.summary)
+    # The echo's RAO path is the source tree's here, the bundled data's there.
+    assert a["scenario"].pop("vessel") and b["scenario"].pop("vessel")
+    assert same(a, b)
 
     import tomllib
 
@@ -124,7 +127,6 @@ def test_a_path_a_dict_and_set_lists_give_the_same_run(root, py_run):
     a, b = without_timing(by_dict.summary), without_timing(py_run.summary)
     a.pop("scenario"), b.pop("scenario")
     assert same(a, b)
-    assert by_dict.summary["scenario"]["file"] == "<dict>"
 
 
 def test_check_returns_the_resolved_scenario():
@@ -180,3 +182,19 @@ def test_the_gil_is_released_while_rust_runs():
     during = [x for x in ticks if t0 <= x <= t1]
     # The other thread ran throughout (about every 5 ms), not only at 1 % steps.
     assert len(during) >= 0.3 * (t1 - t0) / 0.005, (len(during), t1 - t0)
+
+
+def test_ctrl_c_stops_a_run_promptly():
+    import _thread
+    import threading
+    import time
+
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    timer.start()
+    t0 = time.perf_counter()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            liftsim.run(SCENARIO, set={"simulation.duration_s": 3000.0}, progress=False)
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - t0 < 15

@@ -134,3 +134,20 @@ def test_the_320_run_campaign_within_10_percent_of_xtask(tmp_path, root, xtask_b
     print(f"thesis.toml ({c.outcome['ran']} runs): xtask {t_xtask:.1f} s, Python {t_py:.1f} s")
     assert (tmp_path / "py" / "stats.csv").read_bytes() == (tmp_path / "xt" / "stats.csv").read_bytes()
     assert t_py <= 1.1 * t_xtask
+
+
+def test_ctrl_c_stops_a_campaign_cleanly(tmp_path, root):
+    import _thread
+    import threading
+
+    camp = campaign(tmp_path, root, duration_s=120.0, seeds=8)
+    timer = threading.Timer(1.0, _thread.interrupt_main)
+    timer.start()
+    t0 = time.perf_counter()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            liftsim.sweep(camp, tmp_path / "o", jobs=2, progress=False)
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - t0 < 30
+    assert (tmp_path / "o" / "stats.csv").is_file()

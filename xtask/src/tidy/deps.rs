@@ -147,7 +147,8 @@ fn line_of(text: &str, table: &str, key: &str) -> usize {
 fn forbidden(package: &str, dep: &str, kind: Kind) -> Option<String> {
     let dev = kind == Kind::Dev;
     if dep == CLI && !(package == BINDING && kind == Kind::Normal) {
-        return Some("nothing but the Python binding depends on the CLI crate `liftsim`, not even a test"
+        return Some(
+            "nothing but the Python binding depends on the CLI crate `liftsim`, not even a test"
                 .into(),
         );
     }

@@ -174,7 +174,7 @@ class Run:
 
     def __repr__(self) -> str:
         s = self.summary
-        name = s.get("scenario", {}).get("file", "?")
+        name = s.get("scenario", {}).get("description", "")
         return f"Run({name!r}, {s.get('sim_seconds', '?')} s simulated)"
 
 
@@ -481,7 +481,7 @@ def _dataset_variables(ds: Any) -> Dict[str, Any]:
             dims = dims + ["complex"]
         elif values.dtype.kind not in "biuf":
             continue
-        values = np.ascontiguousarray(values, dtype=np.float64)
+        values = np.array(values, dtype=np.float64, order="C")
         out[str(name)] = (dims, list(values.shape), values.reshape(-1).tolist())
     if any_complex and "complex" not in out:
         out["complex"] = ["re", "im"]
