@@ -109,7 +109,7 @@ def test_an_exception_in_progress_stops_the_campaign_cleanly(tmp_path, root):
 
 def test_wall_time_is_that_of_cargo_xtask_sweep(tmp_path, root, xtask_bin):
     """Python and xtask side by side on the same 16-run campaign (loosely:
-    the machine is shared; docs/python.md has the 320-run measurement)."""
+    the machine is shared; docs/python.md has the thesis.toml measurement)."""
     camp = campaign(tmp_path, root, duration_s=30.0, seeds=4)
     t0 = time.perf_counter()
     xtask_sweep(xtask_bin, camp, tmp_path / "xt")
@@ -122,8 +122,8 @@ def test_wall_time_is_that_of_cargo_xtask_sweep(tmp_path, root, xtask_bin):
 
 
 @pytest.mark.skipif(not os.environ.get("LIFTSIM_PY_CAMPAIGN_TIMING"),
-                    reason="set LIFTSIM_PY_CAMPAIGN_TIMING=1 to time the 320-run campaign")
-def test_the_320_run_campaign_within_10_percent_of_xtask(tmp_path, root, xtask_bin):
+                    reason="set LIFTSIM_PY_CAMPAIGN_TIMING=1 to time data/campaigns/thesis.toml (640 runs)")
+def test_the_thesis_campaign_within_10_percent_of_xtask(tmp_path, root, xtask_bin):
     camp = root / "data" / "campaigns" / "thesis.toml"
     t0 = time.perf_counter()
     xtask_sweep(xtask_bin, camp, tmp_path / "xt")
