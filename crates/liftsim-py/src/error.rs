@@ -2,15 +2,15 @@
 //! exception: [`ScenarioError`] (a scenario or `set` override, with the
 //! CLI's message), [`CampaignError`] (a campaign file or output
 //! directory), [`InputError`] (a value given to `spectrum`, `realise`,
-//! `rao` or a vessel import), `OSError` (writing a run's files),
-//! `KeyboardInterrupt` (Ctrl-C), or the Python exception a controller or
-//! progress callback raised, with its traceback. No panic crosses into
-//! Python: every Rust error is one of these.
+//! `rao` or a vessel import), `OSError` (writing a run's files), or the
+//! Python exception that a controller, a progress callback or a signal
+//! handler (Ctrl-C: `KeyboardInterrupt`) raised, with its traceback. No
+//! panic crosses into Python: every Rust error is one of these.
 
 use liftsim::error::one_line;
 use pyo3::PyErr;
 use pyo3::create_exception;
-use pyo3::exceptions::{PyKeyboardInterrupt, PyOSError, PyValueError};
+use pyo3::exceptions::{PyOSError, PyValueError};
 
 create_exception!(
     liftsim,
@@ -69,9 +69,6 @@ pub enum Error {
     /// A CSV text (a run's or a campaign's table) could not be read.
     #[error("{0}")]
     Csv(String),
-    /// Ctrl-C (or another signal whose handler raised) stopped the call.
-    #[error("interrupted")]
-    Interrupted,
     /// A Python exception (from a controller, a progress callback or a
     /// signal handler), re-raised as it is.
     #[error("{0}")]
@@ -82,7 +79,6 @@ impl From<Error> for PyErr {
     fn from(e: Error) -> Self {
         match e {
             Error::Python(p) => p,
-            Error::Interrupted => PyKeyboardInterrupt::new_err("interrupted"),
             Error::Scenario(e) => ScenarioError::new_err(one_line(&e)),
             Error::Campaign(e) => CampaignError::new_err(one_line(&e)),
             Error::Input(e) => {

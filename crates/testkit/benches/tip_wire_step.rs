@@ -50,6 +50,7 @@ fn bench(c: &mut Criterion) {
             payout_rate_ff_m_s: 0.3,
             ..WinchCommand::default()
         },
+        ..LiftInput::default()
     };
 
     c.bench_function("tip kinematics + wire + payload derivative", |b| {
