@@ -7,8 +7,10 @@ use clap::{Parser, Subcommand};
 
 use crate::Error;
 
+pub mod campaign;
 pub mod check;
 pub mod dnv_splash;
+pub mod modes;
 pub mod rao;
 pub mod realise;
 pub mod run;
@@ -40,6 +42,10 @@ pub enum Command {
     Run(run::RunArgs),
     /// Validates a scenario file without running it and prints it resolved.
     Check(check::CheckArgs),
+    /// Natural periods of the crane-wire-payload system at each wire
+    /// length (vertical and pendulum), and the depth where the first
+    /// vertical period meets the sea's peak period.
+    Modes(modes::ModesArgs),
     /// Lists the bundled scenarios.
     Scenarios(scenarios::ScenariosArgs),
     /// Prints a wave spectrum S(omega) as CSV (omega_rad_s,s_m2s_rad).
@@ -59,6 +65,13 @@ pub enum Command {
     /// operability table (or a fixed Hs limit): workability per month,
     /// window counts, operation lengths with downtime.
     Windows(windows::WindowsArgs),
+    /// Runs a sea-state campaign (docs/campaigns.md): cases.csv,
+    /// stats.csv, operability.csv, plots/ and report.html; exit 1 when a
+    /// case-seed failed (recorded, the others ran).
+    Sweep(liftsim_campaign::command::SweepArgs),
+    /// Joins the output directories of a campaign's shards into the files
+    /// one sweep writes; exit 1 when a case-seed failed or is missing.
+    Merge(liftsim_campaign::command::MergeArgs),
 }
 
 /// Prints what loading noted about a scenario (e.g. a `--set` replacing
@@ -82,12 +95,15 @@ pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<(), Error> {
         Some(command) => match command {
             Command::Run(a) => run::run(&a, out),
             Command::Check(a) => check::run(&a, out),
+            Command::Modes(a) => modes::run(&a, out),
             Command::Scenarios(a) => scenarios::run(&a, out),
             Command::Spectrum(a) => spectrum::run(&a, out),
             Command::Realise(a) => realise::run(&a, out),
             Command::Rao(a) => rao::run(&a, out),
             Command::DnvSplash(a) => dnv_splash::run(&a, out),
             Command::Windows(a) => windows::run(&a, out),
+            Command::Sweep(a) => campaign::sweep(&a, out),
+            Command::Merge(a) => campaign::merge(&a, out),
         },
     }
 }

@@ -1,11 +1,11 @@
 //! The campaign library the binding calls, behind one module: the
 //! sweep, the merge, the campaign file and its case runner come from
-//! `xtask::sweep` (the code behind `cargo xtask sweep` and `merge`).
-//! Nothing else in the binding names `xtask`.
+//! `liftsim-campaign` (the code behind `liftsim sweep` / `cargo xtask
+//! sweep` and `merge`).
 //!
-//! [`StoppableRunner`] is the in-process case runner of `cargo xtask
-//! sweep` ([`SimRunner`]'s scenario loading, the engine, the summary
-//! flattened as `summary.json` is) with a stop flag: once set, a run in
+//! [`StoppableRunner`] is the in-process case runner of `liftsim sweep`
+//! ([`SimRunner`]'s scenario loading, the engine, the run's typed
+//! metrics) with a stop flag: once set, a run in
 //! progress ends at its next 1 % and the runs not yet started fail at
 //! once, each recorded as failed with the message [`INTERRUPTED`] (so
 //! that a resumed sweep runs them again).
@@ -13,11 +13,11 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-pub use xtask::Error as CampaignError;
-pub use xtask::sweep::reports::ReportSummary;
-use xtask::sweep::runner::{CaseRunner, Summary, flatten_summary};
-pub use xtask::sweep::{Campaign, MergeOutcome, Shard, SweepOptions, SweepOutcome};
-use xtask::sweep::{Plan, SimRunner};
+pub use liftsim_campaign::Error as CampaignError;
+use liftsim_campaign::reports::ReportOptions;
+pub use liftsim_campaign::reports::ReportSummary;
+pub use liftsim_campaign::{Campaign, MergeOutcome, Shard, SweepOptions, SweepOutcome};
+use liftsim_campaign::{CaseRunner, Plan, RunMetrics, SimRunner, TimeSeries};
 
 /// The message of a case-seed stopped by Ctrl-C.
 pub const INTERRUPTED: &str = "interrupted (Ctrl-C)";
@@ -31,14 +31,22 @@ pub fn load(path: &Path) -> Result<(String, usize), CampaignError> {
     Ok((c.file.paths.seed.clone(), units))
 }
 
-/// Runs a campaign (`cargo xtask sweep`).
+/// Runs a campaign (`liftsim sweep`).
 pub fn sweep(opts: &SweepOptions, runner: &StoppableRunner) -> Result<SweepOutcome, CampaignError> {
-    xtask::sweep::sweep(opts, runner)
+    liftsim_campaign::sweep(opts, runner)
 }
 
-/// Merges shard directories (`cargo xtask merge`).
+/// Merges shard directories (`liftsim merge`), with the default report
+/// (its time series rerun in process).
 pub fn merge(out: &Path, dirs: &[PathBuf]) -> Result<MergeOutcome, CampaignError> {
-    xtask::sweep::merge(out, dirs)
+    let seed_path = match dirs.first() {
+        Some(d) => Campaign::load(&d.join("campaign.toml"))
+            .map(|c| c.file.paths.seed.clone())
+            .unwrap_or_else(|_| "sea.seed".to_owned()),
+        None => "sea.seed".to_owned(),
+    };
+    let runner = SimRunner::new(seed_path);
+    liftsim_campaign::merge(out, dirs, None, &runner, &ReportOptions::default())
 }
 
 /// The in-process case runner with a stop flag and a count of finished
@@ -67,7 +75,7 @@ impl StoppableRunner {
         base: &Path,
         overrides: &[(String, String)],
         seed: u64,
-    ) -> Result<Summary, String> {
+    ) -> Result<RunMetrics, String> {
         if self.stop.load(Ordering::Relaxed) {
             return Err(INTERRUPTED.to_owned());
         }
@@ -80,10 +88,7 @@ impl StoppableRunner {
             }
         });
         match result {
-            Ok(r) => {
-                let v = serde_json::to_value(&r.summary).map_err(|e| format!("summary: {e}"))?;
-                flatten_summary(v)
-            }
+            Ok(r) => Ok(RunMetrics::from_summary(&r.summary)),
             Err(_) if self.stop.load(Ordering::Relaxed) => Err(INTERRUPTED.to_owned()),
             Err(e) => Err(e.to_string()),
         }
@@ -96,9 +101,18 @@ impl CaseRunner for StoppableRunner {
         base_scenario: &Path,
         overrides: &[(String, String)],
         seed: u64,
-    ) -> Result<Summary, String> {
+    ) -> Result<RunMetrics, String> {
         let r = self.simulate(base_scenario, overrides, seed);
         self.done.fetch_add(1, Ordering::Relaxed);
         r
+    }
+
+    fn time_series(
+        &self,
+        base_scenario: &Path,
+        overrides: &[(String, String)],
+        seed: u64,
+    ) -> Result<TimeSeries, String> {
+        self.sim.time_series(base_scenario, overrides, seed)
     }
 }

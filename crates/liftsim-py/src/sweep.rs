@@ -50,6 +50,7 @@ pub fn sweep(
         resume,
         quiet: true,
         keep_timeseries: false,
+        report: Default::default(),
     };
     let mut raised: Option<PyErr> = None;
     let result = py.detach(|| {

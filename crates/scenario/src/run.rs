@@ -14,7 +14,7 @@ use sim_runner::metrics::MetricsConfig;
 use sim_runner::sample::Sample;
 use wire_winch::LiftSystem;
 
-use crate::build::{compensated_lift, engine_setup, tip_body};
+use crate::build::{compensated_lift, engine_setup, line_lift, tip_body};
 use crate::summary::CompensatorSummary;
 use crate::{Scenario, ScenarioError, Summary};
 
@@ -132,8 +132,15 @@ where
     M: Models<Lift = LiftSystem>,
     M::Controller: Controller<Report = ControlReport>,
 {
+    let line = line_lift(scenario, &setup.lift)?;
     let (output, compensator) = match compensated_lift(scenario, setup.lift)? {
-        None => (Engine::new(setup, metrics_cfg)?.run_until(progress)?, None),
+        None => match line {
+            None => (Engine::new(setup, metrics_cfg)?.run_until(progress)?, None),
+            Some(line) => (
+                Engine::new(setup.with_lift(line), metrics_cfg)?.run_until(progress)?,
+                None,
+            ),
+        },
         Some(lift) => {
             let summary = CompensatorSummary::of(&lift, scenario);
             let engine = Engine::new(setup.with_lift(lift), metrics_cfg)?;

@@ -10,6 +10,10 @@
 //! * [`recorder`]: the decimating sample buffer.
 //! * [`metrics`]: the summary metrics from the samples.
 //! * [`compensator_metrics`]: those of a compensator in the load path.
+//! * [`nan_as_null`]: reading back the `null` JSON writes for NaN.
+//! * [`seabed`]: `[seabed]`, the flat seabed and the payload's contact.
+//! * [`seabed_metrics`]: the landing's metrics (speed at contact,
+//!   re-contacts, heave in the hold before landing, dynamic amplification).
 //! * [`error`]: the crate's error enum, wrapping every subsystem crate's
 //!   error with `#[from]`.
 
@@ -17,10 +21,13 @@ pub mod compensator_metrics;
 pub mod engine;
 pub mod error;
 pub mod metrics;
+pub mod nan_as_null;
 pub mod operation;
 pub mod recorder;
 pub mod reference;
 pub mod sample;
+pub mod seabed;
+pub mod seabed_metrics;
 pub mod simulation;
 
 pub use engine::{Engine, RunOutput};

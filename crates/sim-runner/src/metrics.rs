@@ -33,16 +33,19 @@
 //! * winch maxima are of absolute values; `max_winch_power_w` is max |P|;
 //! * a **saturation event** is an entry into `winch_saturated`;
 //! * the compensator's, with one in the load path:
-//!   [`crate::compensator_metrics`];
+//!   [`crate::compensator_metrics`]; the landing's, with a seabed:
+//!   [`crate::seabed_metrics`] (the first seabed contact ends the tension
+//!   statistics as a deck contact does);
 //! * `landing_relative_velocity_m_s`: the payload's downward speed relative
 //!   to the landing point at first contact (`payload_to_deck_m` crossing
 //!   0), interpolated linearly between the bracketing samples; positive =
 //!   closing. `None` when it never lands.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::compensator_metrics::{CompensatorAccumulator, CompensatorMetrics};
 use crate::sample::Sample;
+use crate::seabed_metrics::{SeabedAccumulator, SeabedMetrics, SeabedMetricsConfig};
 use control::Mode as ControlMode;
 
 /// Over which samples `payload_residual_rms_m` is taken.
@@ -89,26 +92,33 @@ pub struct MetricsConfig {
     pub residual_window: ResidualWindow,
     /// Stroke of the compensator in the load path, m (`None` without one).
     pub compensator_stroke_m: Option<f64>,
+    /// The landing on a seabed (`None` without one).
+    pub seabed: Option<SeabedMetricsConfig>,
 }
 
 /// Every metric of `summary.json` that comes from the samples.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// Samples folded.
     pub samples: u64,
     /// Largest wire tension, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_wire_tension_n: f64,
     /// Smallest wire tension, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub min_wire_tension_n: f64,
     /// Mean wire tension, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub mean_wire_tension_n: f64,
     /// Standard deviation of the wire tension, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub std_wire_tension_n: f64,
     /// Number of slack events.
     pub slack_events: u64,
     /// Largest snap load, N (`None` without slack events).
     pub max_snap_load_n: Option<f64>,
     /// Largest |hydro_force_up_n|, N.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_abs_hydro_force_n: f64,
     /// Largest |hydro_force_up_n| with the payload partly submerged, N
     /// (`None` if it never was).
@@ -116,6 +126,7 @@ pub struct Metrics {
     /// DNV-RP-H103 slack-sling check (`min_wire_tension_n >= 0.1 m g`).
     pub dnv_slack_sling_ok: bool,
     /// RMS of the tip's vertical motion about its mean, m.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub tip_heave_rms_m: f64,
     /// RMS of the payload's vertical motion relative to the reference, m
     /// (`None` if the window holds no sample).
@@ -126,10 +137,13 @@ pub struct Metrics {
     /// does not move).
     pub compensation_efficiency: Option<f64>,
     /// Largest |winch_speed_m_s|, m/s.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_winch_speed_m_s: f64,
     /// Largest |winch_accel_m_s2|, m/s^2.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_winch_accel_m_s2: f64,
     /// Largest |winch_power_w|, W.
+    #[serde(deserialize_with = "crate::nan_as_null::read")]
     pub max_winch_power_w: f64,
     /// Number of entries into winch saturation.
     pub saturation_events: u64,
@@ -138,6 +152,9 @@ pub struct Metrics {
     /// The compensator's metrics (absent without one).
     #[serde(flatten, skip_serializing_if = "Option::is_none")]
     pub compensator: Option<CompensatorMetrics>,
+    /// The landing's metrics (absent without a seabed).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub seabed: Option<SeabedMetrics>,
 }
 
 /// Welford running mean and variance.
@@ -193,6 +210,7 @@ pub struct MetricsAccumulator {
     landing_v: Option<f64>,
     prev: Option<Sample>,
     compensator: Option<CompensatorAccumulator>,
+    seabed: Option<SeabedAccumulator>,
 }
 
 impl MetricsAccumulator {
@@ -223,6 +241,9 @@ impl MetricsAccumulator {
             landing_v: None,
             prev: None,
             compensator: cfg.compensator_stroke_m.map(CompensatorAccumulator::new),
+            seabed: cfg
+                .seabed
+                .map(|c| SeabedAccumulator::new(c, cfg.payload_height_m)),
         }
     }
 
@@ -251,6 +272,11 @@ impl MetricsAccumulator {
                 _ => rel_up(s),
             };
             self.landing_v = Some(-v_up);
+            self.end_snap();
+        }
+        if !self.landed && s.payload_to_seabed_m <= 0.0 {
+            // On the seabed: the set-down unloads the wire on purpose.
+            self.landed = true;
             self.end_snap();
         }
         if !self.landed {
@@ -302,6 +328,9 @@ impl MetricsAccumulator {
         if let Some(c) = &mut self.compensator {
             c.push(s);
         }
+        if let Some(b) = &mut self.seabed {
+            b.push(s);
+        }
         self.prev = Some(*s);
     }
 
@@ -337,6 +366,7 @@ impl MetricsAccumulator {
                 .compensator
                 .as_ref()
                 .and_then(CompensatorAccumulator::finish),
+            seabed: me.seabed.as_ref().map(SeabedAccumulator::finish),
         }
     }
 }
@@ -383,6 +413,7 @@ mod tests {
             slack_threshold_n: 0.0,
             residual_window: ResidualWindow::WholeRun,
             compensator_stroke_m: None,
+            seabed: None,
         }
     }
 

@@ -14,6 +14,10 @@
 //!   end, which calls the CLI's subcommands (`spectrum`, `realise`,
 //!   `rao`) with Python's arguments;
 //! * `liftsim-testkit` is only ever a dev-dependency;
+//! * the campaign crate `liftsim-campaign` sits over the scenario and
+//!   output layers (`liftsim-core`, the physics crates, `sim-runner`,
+//!   `liftsim-scenario`, `liftsim-output`), and only the front ends
+//!   [`CAMPAIGN_USERS`] depend on it;
 //! * `sim-runner`'s normal dependency tree holds none of
 //!   [`ENGINE_BANNED`] (the front ends' crates).
 
@@ -38,6 +42,12 @@ const CLI: &str = "liftsim";
 const TESTKIT: &str = "liftsim-testkit";
 /// The Python binding (`crates/liftsim-py`).
 pub const BINDING: &str = "liftsim-py";
+const CAMPAIGN: &str = "liftsim-campaign";
+const SCENARIO: &str = "liftsim-scenario";
+const OUTPUT: &str = "liftsim-output";
+
+/// The crates that may depend on `liftsim-campaign`: the front ends.
+pub const CAMPAIGN_USERS: [&str; 3] = [CLI, "xtask", BINDING];
 
 /// Crates that belong to the front ends, never to the engine's tree.
 pub const ENGINE_BANNED: [&str; 5] = ["clap", "toml", "csv", "plotters", "indicatif"];
@@ -155,8 +165,20 @@ fn forbidden(package: &str, dep: &str, kind: Kind) -> Option<String> {
     if dep == TESTKIT && !dev {
         return Some("`liftsim-testkit` is test support: a dev-dependency only".into());
     }
+    if dep == CAMPAIGN && !CAMPAIGN_USERS.contains(&package) {
+        return Some(
+            "only the front ends (`liftsim`, `xtask`) depend on the campaign crate \
+             `liftsim-campaign`"
+                .into(),
+        );
+    }
     let mut allowed: Vec<&'static str> = match package {
         CORE => vec![],
+        CAMPAIGN => [CORE, ENGINE, SCENARIO, OUTPUT]
+            .into_iter()
+            .chain(PHYSICS)
+            .chain(dev.then_some(TESTKIT))
+            .collect(),
         VALIDATION => return Some("`liftsim-validation` has no dependency of its own".into()),
         p if PHYSICS.contains(&p) => vec![CORE],
         ENGINE => [CORE].into_iter().chain(PHYSICS).collect(),
@@ -399,6 +421,38 @@ mod tests {
         assert_eq!(f.len(), 1, "{f:?}");
         assert!(f[0].starts_with("crates/output/Cargo.toml:4:"), "{f:?}");
         assert!(f[0].contains("dev-dependency only"), "{f:?}");
+    }
+
+    #[test]
+    fn the_campaign_crate_sits_between_the_scenario_layer_and_the_front_ends() {
+        let w = workspace(vec![
+            manifest(
+                "campaign",
+                CAMPAIGN,
+                "[dependencies]\nsim-runner.workspace = true\nliftsim-scenario.workspace = true\n\
+                 liftsim-output.workspace = true\n\n[dev-dependencies]\n\
+                 liftsim-testkit.workspace = true\nliftsim-validation.workspace = true\n",
+            ),
+            manifest(
+                "scenario",
+                SCENARIO,
+                "[dependencies]\nsim-runner.workspace = true\n",
+            ),
+        ]);
+        assert_eq!(failures(&w), Vec::<String>::new());
+        let mut bad = w.clone();
+        bad[4].text.push_str("liftsim-campaign.workspace = true\n");
+        bad[5]
+            .text
+            .push_str("[build-dependencies]\nliftsim-testkit.workspace = true\n");
+        let f = failures(&bad);
+        assert_eq!(f.len(), 2, "{f:?}");
+        assert!(f.iter().any(|f| f.contains("only the front ends")), "{f:?}");
+        let mut bad = w;
+        bad[6].text.push_str("liftsim-campaign.workspace = true\n");
+        let f = failures(&bad);
+        assert_eq!(f.len(), 1, "{f:?}");
+        assert!(f[0].starts_with("crates/scenario/Cargo.toml"), "{f:?}");
     }
 
     #[test]

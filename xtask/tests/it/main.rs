@@ -2,7 +2,6 @@
 //! per topic (one link instead of one per file).
 
 mod cli;
-mod sim_runner;
-mod sweep;
+mod results;
 mod tidy;
 mod validation_doc;

@@ -46,4 +46,6 @@ pub mod stage;
 pub mod vessel_grid;
 
 pub use run::{Engine, RunOutput};
-pub use setup::{DeckContact, DeckTarget, EngineSetup, Models, Stock, WithController, WithLift};
+pub use setup::{
+    DeckContact, DeckTarget, EngineSetup, Models, SetDown, Stock, WithController, WithLift,
+};

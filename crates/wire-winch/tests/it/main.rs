@@ -4,5 +4,6 @@
 mod common;
 mod compensator;
 mod energy;
+mod line;
 mod slack_drive;
 mod wire_and_modes;
