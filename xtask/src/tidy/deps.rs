@@ -10,7 +10,9 @@
 //! * `sim-runner` depends on `liftsim-core` and the physics crates only
 //!   (dev: also `liftsim-validation`);
 //! * nothing depends on the CLI crate `liftsim`, not even as a
-//!   dev-dependency;
+//!   dev-dependency, but the Python binding [`BINDING`], the other front
+//!   end, which calls the CLI's subcommands (`spectrum`, `realise`,
+//!   `rao`) with Python's arguments;
 //! * `liftsim-testkit` is only ever a dev-dependency;
 //! * the campaign crate `liftsim-campaign` sits over the scenario and
 //!   output layers (`liftsim-core`, the physics crates, `sim-runner`,
@@ -38,12 +40,14 @@ const VALIDATION: &str = "liftsim-validation";
 const ENGINE: &str = "sim-runner";
 const CLI: &str = "liftsim";
 const TESTKIT: &str = "liftsim-testkit";
+/// The Python binding (`crates/liftsim-py`).
+pub const BINDING: &str = "liftsim-py";
 const CAMPAIGN: &str = "liftsim-campaign";
 const SCENARIO: &str = "liftsim-scenario";
 const OUTPUT: &str = "liftsim-output";
 
 /// The crates that may depend on `liftsim-campaign`: the front ends.
-pub const CAMPAIGN_USERS: [&str; 2] = [CLI, "xtask"];
+pub const CAMPAIGN_USERS: [&str; 3] = [CLI, "xtask", BINDING];
 
 /// Crates that belong to the front ends, never to the engine's tree.
 pub const ENGINE_BANNED: [&str; 5] = ["clap", "toml", "csv", "plotters", "indicatif"];
@@ -152,8 +156,11 @@ fn line_of(text: &str, table: &str, key: &str) -> usize {
 /// Why `package` may not depend on the liftsim crate `dep` as `kind`.
 fn forbidden(package: &str, dep: &str, kind: Kind) -> Option<String> {
     let dev = kind == Kind::Dev;
-    if dep == CLI {
-        return Some("nothing depends on the CLI crate `liftsim`, not even a test".into());
+    if dep == CLI && !(package == BINDING && kind == Kind::Normal) {
+        return Some(
+            "nothing but the Python binding depends on the CLI crate `liftsim`, not even a test"
+                .into(),
+        );
     }
     if dep == TESTKIT && !dev {
         return Some("`liftsim-testkit` is test support: a dev-dependency only".into());
@@ -391,6 +398,16 @@ mod tests {
         let f = failures(&w);
         assert_eq!(f.len(), 1, "{f:?}");
         assert!(f[0].contains("CLI crate"), "{f:?}");
+    }
+
+    #[test]
+    fn only_the_python_binding_may_depend_on_the_cli() {
+        let cli = "[dependencies]\nliftsim = { path = \"../cli\" }\n";
+        let ok = workspace(vec![manifest("liftsim-py", BINDING, cli)]);
+        assert!(failures(&ok).is_empty(), "{:?}", failures(&ok));
+        let dev = "[dev-dependencies]\nliftsim = { path = \"../cli\" }\n";
+        let f = failures(&workspace(vec![manifest("liftsim-py", BINDING, dev)]));
+        assert_eq!(f.len(), 1, "{f:?}");
     }
 
     #[test]
