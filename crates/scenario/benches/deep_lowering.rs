@@ -14,6 +14,9 @@
 
 use std::time::Duration;
 
+#[path = "common/timing.rs"]
+mod timing;
+
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use liftsim_scenario::build::{engine_setup, line_lift};
 use liftsim_scenario::{FileCheck, Scenario, load_scenario, resolve_scenario_path};
@@ -33,13 +36,6 @@ fn engine(s: &Scenario) -> Engine<WithLift<Stock, LineLift>> {
     Engine::new(setup.with_lift(line), metrics).expect("engine")
 }
 
-/// On-CPU time of the calling thread, s (Linux `schedstat`), if readable.
-fn thread_cpu_s() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
-}
-
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("deep_lowering_1500m_30_segments");
     g.sample_size(10)
@@ -48,30 +44,17 @@ fn bench(c: &mut Criterion) {
     for name in ["deep-template", "deep-template-heave"] {
         let s = scenario(name);
         let sim_s = s.simulation.duration_s;
-        let (best, best_cpu) = (0..3)
-            .map(|_| {
-                let e = engine(&s);
-                let c0 = thread_cpu_s();
-                let out = e.run(&mut |_| {}).expect("run");
-                let cpu = match (c0, thread_cpu_s()) {
-                    (Some(a), Some(b)) => b - a,
-                    _ => f64::NAN,
-                };
-                (out.wall_seconds, cpu)
-            })
-            .fold((f64::INFINITY, f64::INFINITY), |(w, c), (a, b)| {
-                (w.min(a), c.min(b))
-            });
-        let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+        let (best, best_cpu) = timing::best_of(
+            3,
+            || engine(&s),
+            |e| e.run(&mut |_| {}).expect("run").wall_seconds,
+        );
         eprintln!(
             "{name}: {sim_s} s simulated, best wall {best:.3} s (realtime factor {:.0}), best \
              on-CPU {best_cpu:.3} s (realtime factor {:.0}) (loadavg {})",
             sim_s / best,
             sim_s / best_cpu,
-            load.split_whitespace()
-                .take(3)
-                .collect::<Vec<_>>()
-                .join(" ")
+            timing::load_average()
         );
         g.bench_function(name, |b| {
             b.iter_batched(

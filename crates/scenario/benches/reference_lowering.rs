@@ -29,6 +29,9 @@ use liftsim_scenario::{FileCheck, Scenario, load_scenario, resolve_scenario_path
 use sim_runner::engine::{Engine, Stock};
 use std::time::Duration;
 
+#[path = "common/timing.rs"]
+mod timing;
+
 /// Simulated duration, s.
 const DURATION_S: f64 = 300.0;
 
@@ -64,13 +67,6 @@ fn engine(s: &Scenario, v: Variant) -> Engine<Stock> {
         setup.vessel_grid_step_s = h;
     }
     Engine::new(setup, metrics).expect("engine")
-}
-
-/// On-CPU time of the calling thread, s (Linux `schedstat`), if readable.
-fn thread_cpu_s() -> Option<f64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
 }
 
 /// With `LIFTSIM_BENCH_ONE_RUN=MODE,DT[,VESSEL_GRID_STEP_S]` set, the
@@ -133,21 +129,11 @@ fn bench(c: &mut Criterion) {
         }
         // Real-time factor of the fastest of 5 runs: the engine's own wall
         // clock around the step loop, and the thread's on-CPU time.
-        let (best, best_cpu) = (0..5)
-            .map(|_| {
-                let e = engine(&s, variant);
-                let c0 = thread_cpu_s();
-                let out = e.run(&mut |_| {}).expect("run");
-                let cpu = match (c0, thread_cpu_s()) {
-                    (Some(a), Some(b)) => b - a,
-                    _ => f64::NAN,
-                };
-                (out.wall_seconds, cpu)
-            })
-            .fold((f64::INFINITY, f64::INFINITY), |(w, c), (a, b)| {
-                (w.min(a), c.min(b))
-            });
-        let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+        let (best, best_cpu) = timing::best_of(
+            5,
+            || engine(&s, variant),
+            |e| e.run(&mut |_| {}).expect("run").wall_seconds,
+        );
         eprintln!(
             "{name}: {:.0} steps, best wall {:.3} s (realtime factor {:.0}), best on-CPU \
              {:.3} s (realtime factor {:.0}) (loadavg {})",
@@ -156,10 +142,7 @@ fn bench(c: &mut Criterion) {
             DURATION_S / best,
             best_cpu,
             DURATION_S / best_cpu,
-            load.split_whitespace()
-                .take(3)
-                .collect::<Vec<_>>()
-                .join(" ")
+            timing::load_average()
         );
         g.bench_function(&name, |b| {
             b.iter_batched(
