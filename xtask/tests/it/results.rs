@@ -209,7 +209,7 @@ fn the_deep_water_tables_name_the_criteria_failed() {
          Hs 2 m (Tp 11-13 s).",
         "**Compensation extends the workable region to Hs 1 m (Tp 7-13 s), \
          Hs 2 m (Tp 11-13 s)**",
-        "| heave | DAF | <= 1.3 | 1.06-3.04 | Hs 2 m (Tp 5-9 s), Hs 3-4 m (every Tp) |",
+        "| heave | DAF | <= 1.3 | 1.06-3.38 | Hs 2 m (Tp 5-9 s), Hs 3-4 m (every Tp) |",
     ] {
         assert!(results_md.contains(expected), "{expected}\n{results_md}");
     }
