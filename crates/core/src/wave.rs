@@ -209,7 +209,9 @@ pub trait SeaModel {
 
     /// Moves `probe` to horizontal `(x_m, y_m)` and the depth `depth_m`
     /// chooses, incrementally (the move is small: one or two steps of the
-    /// payload's motion), and returns the kinematics there.
+    /// payload's motion), and returns the kinematics there with their
+    /// horizontal gradients, bitwise [`Self::kinematics_and_gradient`]'s
+    /// after the move (the move's own pass over the components gives them).
     fn move_probe(
         &self,
         probe: &mut Self::Probe,
@@ -217,7 +219,7 @@ pub trait SeaModel {
         x_m: f64,
         y_m: f64,
         depth_m: impl FnOnce([f64; 3]) -> (f64, f64),
-    ) -> SeaKinematics;
+    ) -> (SeaKinematics, SeaGradient);
 
     /// The kinematics at `probe` at the clock's time.
     fn kinematics(&self, probe: &Self::Probe, clock: &PhasorClock) -> SeaKinematics;

@@ -248,7 +248,7 @@ impl<S: SeaModel> SeaGrid<S> {
         }
         let half_s = 0.5 * self.clock.dt_s();
         let c = center_m + velocity_m_s * half_s;
-        sea.move_probe(
+        let (k, g) = sea.move_probe(
             &mut self.probe,
             &self.clock,
             c.x(),
@@ -258,8 +258,9 @@ impl<S: SeaModel> SeaGrid<S> {
                 (hydro.submerged_centroid_m(c, zeta).z(), zeta)
             },
         );
-        self.start = self.knot(sea);
-        let (k, g) = unpack(&self.start.signals);
+        // The move's kinematics start the interval; the fixed point's
+        // elevation at this instant is the ending interval's.
+        self.start = Knot::new(&k, &g, self.end.origin);
         // The payload's point now: its centroid under the surface at its
         // own horizontal position.
         let p = sea.probe_position_m(&self.probe);

@@ -35,6 +35,10 @@ use liftsim_core::phasor::PhasorClock;
 
 use super::{WAVE_LANES, WaveRow};
 
+/// The fused lanes' value, rate and acceleration sums and their horizontal
+/// gradients (`[axis][order][lane]`).
+pub type Sums = ([[f64; WAVE_LANES]; 3], [[[f64; WAVE_LANES]; 3]; 2]);
+
 /// Largest `|angle|` (rad) for the Taylor series of [`small_sin_cos`] and
 /// [`small_sinh_cosh`]; beyond it the exact functions are called.
 pub const SMALL_ANGLE: f64 = 0.25;
@@ -65,10 +69,7 @@ const C: [f64; 6] = [
 #[inline(always)]
 pub fn small_sin_cos(a: f64) -> (f64, f64) {
     if a.abs() <= SMALL_ANGLE {
-        let x = -a * a;
-        let s = a * (1.0 + x * (S[0] + x * (S[1] + x * (S[2] + x * (S[3] + x * S[4])))));
-        let c = 1.0 + x * (C[0] + x * (C[1] + x * (C[2] + x * (C[3] + x * (C[4] + x * C[5])))));
-        (s, c)
+        taylor_sin_cos(a)
     } else {
         a.sin_cos()
     }
@@ -79,13 +80,31 @@ pub fn small_sin_cos(a: f64) -> (f64, f64) {
 #[inline(always)]
 pub fn small_sinh_cosh(b: f64) -> (f64, f64) {
     if b.abs() <= SMALL_ANGLE {
-        let x = b * b;
-        let s = b * (1.0 + x * (S[0] + x * (S[1] + x * (S[2] + x * (S[3] + x * S[4])))));
-        let c = 1.0 + x * (C[0] + x * (C[1] + x * (C[2] + x * (C[3] + x * (C[4] + x * C[5])))));
-        (s, c)
+        taylor_sinh_cosh(b)
     } else {
         (b.sinh(), b.cosh())
     }
+}
+
+/// The Taylor series of [`small_sin_cos`] without its range test: for
+/// loops whose caller has bounded every angle by [`SMALL_ANGLE`] (no
+/// branch per element, so the loop vectorises).
+#[inline(always)]
+fn taylor_sin_cos(a: f64) -> (f64, f64) {
+    let x = -a * a;
+    let s = a * (1.0 + x * (S[0] + x * (S[1] + x * (S[2] + x * (S[3] + x * S[4])))));
+    let c = 1.0 + x * (C[0] + x * (C[1] + x * (C[2] + x * (C[3] + x * (C[4] + x * C[5])))));
+    (s, c)
+}
+
+/// The Taylor series of [`small_sinh_cosh`] without its range test (as
+/// [`taylor_sin_cos`]).
+#[inline(always)]
+fn taylor_sinh_cosh(b: f64) -> (f64, f64) {
+    let x = b * b;
+    let s = b * (1.0 + x * (S[0] + x * (S[1] + x * (S[2] + x * (S[3] + x * S[4])))));
+    let c = 1.0 + x * (C[0] + x * (C[1] + x * (C[2] + x * (C[3] + x * (C[4] + x * C[5])))));
+    (s, c)
 }
 
 /// Components per chunk of the loops (the arrays are padded to a multiple
@@ -229,7 +248,7 @@ impl FollowingAnchor {
         if self.k_max * (dx.abs() + dy.abs()) <= SMALL_ANGLE {
             liftsim_core::simd::widest(
                 #[inline(always)]
-                || self.rotate(dx, dy, clock, small_sin_cos),
+                || self.rotate(dx, dy, clock, taylor_sin_cos),
             )
         } else {
             self.rotate(dx, dy, clock, f64::sin_cos)
@@ -244,22 +263,25 @@ impl FollowingAnchor {
         clock: &PhasorClock,
         sin_cos: impl Fn(f64) -> (f64, f64),
     ) -> [f64; 3] {
-        let mut val = [0.0; CHUNK];
-        let mut rate = [0.0; CHUNK];
-        let mut acc = [0.0; CHUNK];
-        let chunks = self
-            .kx
-            .iter()
-            .zip(&self.ky)
-            .zip(&self.amp)
-            .zip(self.e_re.iter_mut().zip(self.e_im.iter_mut()));
-        for (c, (((kx, ky), amp), (er, ei))) in chunks.enumerate() {
-            let (ur, ui, w) = clock_chunk(clock, c);
+        // Two passes, each a plain loop over whole chunks that vectorises:
+        // rotate the phasors, then sum the elevation at the clock's time.
+        let chunks = self.kx.iter().zip(&self.ky);
+        for ((kx, ky), (er, ei)) in chunks.zip(self.e_re.iter_mut().zip(self.e_im.iter_mut())) {
             for j in 0..CHUNK {
                 let (s, co) = sin_cos(kx[j] * dx + ky[j] * dy);
                 let (r, m) = (er[j] * co + ei[j] * s, ei[j] * co - er[j] * s);
                 er[j] = r;
                 ei[j] = m;
+            }
+        }
+        let mut val = [0.0; CHUNK];
+        let mut rate = [0.0; CHUNK];
+        let mut acc = [0.0; CHUNK];
+        let chunks = self.amp.iter().zip(self.e_re.iter().zip(&self.e_im));
+        for (c, (amp, (er, ei))) in chunks.enumerate() {
+            let (ur, ui, w) = clock_chunk(clock, c);
+            for j in 0..CHUNK {
+                let (r, m) = (er[j], ei[j]);
                 let zr = amp[j] * (r * ur[j] - m * ui[j]);
                 let zi = amp[j] * (r * ui[j] + m * ur[j]);
                 val[j] += zr;
@@ -275,14 +297,17 @@ impl FollowingAnchor {
     /// [`RESYNC_MOVES`] calls), writes every component's four fused-pass
     /// coefficients (elevation, velocity north, east, up) into `rows`, and
     /// returns the four lanes' value, rate and acceleration at the clock's
-    /// time, with exactly the arithmetic (and order) of the fused pass.
+    /// time with their horizontal gradients for the components' wave
+    /// vectors `wavevector_rad_m` (rad/m, NED), with exactly the arithmetic
+    /// (and order) of the fused pass ([`WaveRow::accumulate_with_gradient`]).
     pub fn move_vertically(
         &mut self,
         waves: &WaveRealisation,
         z_m: f64,
         rows: &mut [WaveRow],
+        wavevector_rad_m: &[[f64; 2]],
         clock: &PhasorClock,
-    ) -> [[f64; WAVE_LANES]; 3] {
+    ) -> Sums {
         let z = waves.clamped_depth_m(z_m);
         self.moves += 1;
         let dz = if self.moves >= RESYNC_MOVES {
@@ -298,14 +323,14 @@ impl FollowingAnchor {
         } else if self.k_max * dz.abs() <= SMALL_ANGLE {
             liftsim_core::simd::widest(
                 #[inline(always)]
-                || self.deepen(dz, small_sinh_cosh),
+                || self.deepen(dz, taylor_sinh_cosh),
             );
         } else {
             self.deepen(dz, |b| (b.sinh(), b.cosh()));
         }
         liftsim_core::simd::widest(
             #[inline(always)]
-            || self.write_rows(rows, clock),
+            || self.write_rows(rows, wavevector_rad_m, clock),
         )
     }
 
@@ -322,15 +347,22 @@ impl FollowingAnchor {
     }
 
     /// Writes the rows from the factors and sums them at the clock's time
-    /// (as `WaveRows::responses`).
+    /// with their gradients (as `responses_with_gradient`).
     #[inline(always)]
-    fn write_rows(&self, rows: &mut [WaveRow], clock: &PhasorClock) -> [[f64; WAVE_LANES]; 3] {
+    fn write_rows(
+        &self,
+        rows: &mut [WaveRow],
+        wavevector_rad_m: &[[f64; 2]],
+        clock: &PhasorClock,
+    ) -> Sums {
         let mut sums = [[0.0; WAVE_LANES]; 3];
+        let mut grad = [[[0.0; WAVE_LANES]; 3]; 2];
         let n = self.n.min(rows.len());
-        for ((row, u), (i, &wi)) in rows[..n]
+        for (((row, u), (i, &wi)), &kxy) in rows[..n]
             .iter_mut()
             .zip(clock.phasors())
             .zip(clock.omega_rad_s().iter().enumerate())
+            .zip(wavevector_rad_m)
         {
             let (c, j) = (i / CHUNK, i % CHUNK);
             let (er, ei) = (self.e_re[c][j], self.e_im[c][j]);
@@ -344,9 +376,9 @@ impl FollowingAnchor {
                 re: [a * er, hc * er, hs * er, -v * ei],
                 im: [a * ei, hc * ei, hs * ei, v * er],
             };
-            row.accumulate(*u, wi, &mut sums);
+            row.accumulate_with_gradient(*u, wi, kxy, &mut sums, &mut grad);
         }
-        sums
+        (sums, grad)
     }
 }
 
@@ -399,6 +431,13 @@ mod tests {
             let mut f = FollowingAnchor::new(&waves, 1.0, 2.0, 3.0);
             let n = waves.components().len();
             let mut rows = vec![WaveRow::default(); n];
+            let kxy: Vec<[f64; 2]> = (0..n)
+                .map(|i| {
+                    let (cd, sd) = waves.direction_cos_sin(i);
+                    let k = waves.components()[i].wavenumber_rad_m;
+                    [k * cd, k * sd]
+                })
+                .collect();
             let (mut x, mut y, mut z) = (1.0, 2.0, 3.0);
             for m in 0..5000 {
                 let t = f64::from(m) * 0.01;
@@ -410,7 +449,7 @@ mod tests {
                 for (g, e) in el.iter().zip(exact_el) {
                     assert!((g - e).abs() < 1e-11, "{g} vs {e}");
                 }
-                f.move_vertically(&waves, z, &mut rows, &clock);
+                f.move_vertically(&waves, z, &mut rows, &kxy, &clock);
             }
             let el = waves.point_coefficients(x, y);
             let v = waves.velocity_coefficients(x, y, z);

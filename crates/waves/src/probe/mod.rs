@@ -28,7 +28,7 @@ use liftsim_core::wave::{
 use liftsim_core::{Ned, Vec3};
 use nalgebra::Complex;
 
-use self::anchor::FollowingAnchor;
+use self::anchor::{FollowingAnchor, Sums};
 use crate::{Stretching, VelocityCoefficients, WaveRealisation, wheeler_depth_m};
 
 pub use self::anchor::{RESYNC_MOVES, SMALL_ANGLE, small_sin_cos, small_sinh_cosh};
@@ -68,6 +68,37 @@ impl WaveRow {
         }
     }
 
+    /// As [`Self::accumulate`], and adds the horizontal gradients of every
+    /// lane's value, rate and acceleration to `grad` (`[axis][order][lane]`)
+    /// for the component's wave vector `kxy_rad_m` (north, east): with
+    /// `z = c u`, `d/dx Re z = Re(-i k_x z) = k_x Im z`, so the gradient's
+    /// sums are `k_x Im z`, its rate `k_x w Re z`, its acceleration
+    /// `-k_x w^2 Im z` (and the same with `k_y`). The value sums are
+    /// bitwise [`Self::accumulate`]'s.
+    #[inline(always)]
+    pub fn accumulate_with_gradient(
+        &self,
+        u: Complex<f64>,
+        w_rad_s: f64,
+        kxy_rad_m: [f64; 2],
+        sums: &mut [[f64; WAVE_LANES]; 3],
+        grad: &mut [[[f64; WAVE_LANES]; 3]; 2],
+    ) {
+        let w2 = w_rad_s * w_rad_s;
+        let [val, rate, acc] = sums;
+        for j in 0..WAVE_LANES {
+            let (zr, zi) = self.lane(j, u);
+            val[j] += zr;
+            rate[j] -= w_rad_s * zi;
+            acc[j] -= w2 * zr;
+            for (g, &k) in grad.iter_mut().zip(&kxy_rad_m) {
+                g[0][j] += k * zi;
+                g[1][j] += k * w_rad_s * zr;
+                g[2][j] -= k * w2 * zi;
+            }
+        }
+    }
+
     /// Lane `j`'s complex value `z = c u` as `(Re z, Im z)`, the arithmetic
     /// of a `Complex` multiply.
     #[inline(always)]
@@ -101,37 +132,23 @@ fn responses(rows: &[WaveRow], clock: &PhasorClock) -> [[f64; WAVE_LANES]; 3] {
 }
 
 /// As [`responses`], and the horizontal gradients of every lane's value,
-/// rate and acceleration (`[axis][order][lane]`): with `z = c u` the
-/// component's complex value, `d/dx Re z = Re(-i k_x z) = k_x Im z`, so
-/// the gradient's sums are `k_x Im z`, its rate `k_x w Re z`, its
-/// acceleration `-k_x w^2 Im z` (and the same with `k_y`). The value sums
-/// are bitwise [`responses`]'.
+/// rate and acceleration (`[axis][order][lane]`,
+/// [`WaveRow::accumulate_with_gradient`]). The value sums are bitwise
+/// [`responses`]'.
 #[inline(never)]
 fn responses_with_gradient(
     rows: &[WaveRow],
     wavevector_rad_m: &[[f64; 2]],
     clock: &PhasorClock,
-) -> ([[f64; WAVE_LANES]; 3], [[[f64; WAVE_LANES]; 3]; 2]) {
+) -> Sums {
     liftsim_core::simd::widest(
         #[inline(always)]
         || {
             let mut sums = [[0.0; WAVE_LANES]; 3];
             let mut grad = [[[0.0; WAVE_LANES]; 3]; 2];
             let (u, w) = (clock.phasors(), clock.omega_rad_s());
-            for (((row, u), &w), kxy) in rows.iter().zip(u).zip(w).zip(wavevector_rad_m) {
-                let w2 = w * w;
-                let [val, rate, acc] = &mut sums;
-                for j in 0..WAVE_LANES {
-                    let (zr, zi) = row.lane(j, *u);
-                    val[j] += zr;
-                    rate[j] -= w * zi;
-                    acc[j] -= w2 * zr;
-                    for (g, &k) in grad.iter_mut().zip(kxy) {
-                        g[0][j] += k * zi;
-                        g[1][j] += k * w * zr;
-                        g[2][j] -= k * w2 * zi;
-                    }
-                }
+            for (((row, u), &w), &kxy) in rows.iter().zip(u).zip(w).zip(wavevector_rad_m) {
+                row.accumulate_with_gradient(*u, w, kxy, &mut sums, &mut grad);
             }
             (sums, grad)
         },
@@ -282,16 +299,19 @@ impl SeaModel for WaveRealisation {
         x_m: f64,
         y_m: f64,
         depth_m: impl FnOnce([f64; 3]) -> (f64, f64),
-    ) -> SeaKinematics {
+    ) -> (SeaKinematics, SeaGradient) {
         let surface = probe.follower.move_horizontally(x_m, y_m, clock);
         let (z, zeta) = depth_m(surface);
         let z = self.kinematics_depth_m(z, zeta);
         probe.position_m = Vec3::new(x_m, y_m, z);
-        sea_from_sums(
-            probe
-                .follower
-                .move_vertically(self, z, &mut probe.rows, clock),
-        )
+        let (sums, grad) = probe.follower.move_vertically(
+            self,
+            z,
+            &mut probe.rows,
+            &probe.wavevector_rad_m,
+            clock,
+        );
+        (sea_from_sums(sums), gradient_from_sums(grad))
     }
 
     fn kinematics(&self, probe: &WaveProbe, clock: &PhasorClock) -> SeaKinematics {
@@ -395,10 +415,10 @@ mod tests {
                 let t = f64::from(n) * 0.01;
                 let (x, y) = (-5.0 + 0.3 * t.sin(), 20.0 + 0.1 * t);
                 let depth_rule = |[z0, _, _]: [f64; 3]| (-1.0 + 0.02 * t, z0);
-                let k = waves.move_probe(&mut moved, &clock, x, y, depth_rule);
+                let (k, g) = waves.move_probe(&mut moved, &clock, x, y, depth_rule);
                 assert_eq!(
-                    format!("{k:?}"),
-                    format!("{:?}", waves.kinematics(&moved, &clock))
+                    format!("{:?}", (k, g)),
+                    format!("{:?}", waves.kinematics_and_gradient(&moved, &clock))
                 );
                 waves.place_probe(&mut exact, &clock, x, y, depth_rule);
                 let e = waves.kinematics(&exact, &clock);
