@@ -21,12 +21,23 @@ struct Segment {
     tension_n: f64,
 }
 
+/// A segment's axial stiffness (N/m) and damping (N s/m) at its elastic
+/// length `length_m`.
+#[inline]
+fn axial(lift: &LineLift, length_m: f64) -> (f64, f64) {
+    (
+        lift.lift().wire().stiffness_n_m(length_m),
+        lift.damping_n_s_m(length_m),
+    )
+}
+
 /// The segment from `a` (position, velocity) up to `b`, of elastic length
-/// `length_m`, with `extra_m` of fixed geometric length (the deck wire of
-/// the top segment) and payout rate `payout_rate_m_s` (top segment only).
+/// `length_m` with stiffness and damping `(k, c)` ([`axial`]), with
+/// `extra_m` of fixed geometric length (the deck wire of the top segment)
+/// and payout rate `payout_rate_m_s` (top segment only).
 #[inline]
 fn segment(
-    lift: &LineLift,
+    (k, c): (f64, f64),
     a: (Vector3<f64>, Vector3<f64>),
     b: (Vector3<f64>, Vector3<f64>),
     length_m: f64,
@@ -42,8 +53,6 @@ fn segment(
     };
     let stretch_m = extra_m + d - length_m;
     let stretch_rate_m_s = unit.dot(&(b.1 - a.1)) - payout_rate_m_s;
-    let k = lift.lift().wire().stiffness_n_m(length_m);
-    let c = lift.damping_n_s_m(length_m);
     Segment {
         unit,
         stretch_m,
@@ -122,7 +131,8 @@ fn tangent(below: &Vector3<f64>, above: &Vector3<f64>) -> Vector3<f64> {
 /// Evaluates the line at `x` under `input`: writes the derivative into
 /// `dx` and each segment's `[tension, midpoint depth]` into `profile` (as
 /// far as it reaches) when given; returns the outputs (swing left at its
-/// default).
+/// default). Without `dx` the nodes between the payload and the tip are
+/// not loaded (the outputs need only the segments and the payload).
 pub fn evaluate(
     lift: &LineLift,
     x: &LineState,
@@ -165,12 +175,14 @@ pub fn evaluate(
     let mut stretch_rate_sum = 0.0;
     let mut top = None;
     let mut payload_accel = Vector3::zeros();
+    // Every segment but the top one has the mesh's length.
+    let interior = axial(lift, s);
     for i in 0..=n {
         let upper = if i == n { tip } else { point(i + 1) };
         let seg = if i == n {
-            segment(lift, lower, upper, l_top, deck, ld)
+            segment(axial(lift, l_top), lower, upper, l_top, deck, ld)
         } else {
-            segment(lift, lower, upper, s, 0.0, 0.0)
+            segment(interior, lower, upper, s, 0.0, 0.0)
         };
         stretch_sum += seg.stretch_m;
         stretch_rate_sum += seg.stretch_rate_m_s;
@@ -208,7 +220,7 @@ pub fn evaluate(
                 dx.set_vec3(0, lower.1);
                 dx.set_vec3(3, payload_accel);
             }
-        } else if let Some(b) = below {
+        } else if let (Some(b), Some(dx)) = (below, dx.as_deref_mut()) {
             let j = i - 1;
             let len = 0.5 * (s + seg_len(i));
             let t = tangent(&b.unit, &seg.unit);
@@ -217,10 +229,8 @@ pub fn evaluate(
             let m = mu * len;
             let ft = f.dot(&t);
             let a = t * (ft / m) + (f - t * ft) / (m + wire.added_mass_kg);
-            if let Some(dx) = dx.as_deref_mut() {
-                dx.set_vec3(LineState::node_position_at(j), lower.1);
-                dx.set_vec3(LineState::node_velocity_at(j), a);
-            }
+            dx.set_vec3(LineState::node_position_at(j), lower.1);
+            dx.set_vec3(LineState::node_velocity_at(j), a);
         }
         if i == n {
             top = Some(seg);
