@@ -68,25 +68,49 @@ struct WireLoad {
     added_mass_kg: f64,
 }
 
+/// What the nodes' loads need of the wire and the water, taken once per
+/// evaluation: gravity, m/s^2; the water's density, kg/m^3; the wire's
+/// displaced area, m^2, and added mass per length, kg/m.
+#[derive(Clone, Copy)]
+struct Medium {
+    g_m_s2: f64,
+    rho_kg_m3: f64,
+    displaced_area_m2: f64,
+    added_mass_kg_m: f64,
+}
+
+impl Medium {
+    fn of(lift: &LineLift) -> Self {
+        let spec = lift.spec();
+        Self {
+            g_m_s2: lift.lift().gravity_m_s2(),
+            rho_kg_m3: spec.water_density_kg_m3,
+            displaced_area_m2: spec.displaced_area_m2(),
+            added_mass_kg_m: spec.added_mass_per_length_kg_m(),
+        }
+    }
+}
+
 /// The wire's own loads on a node at `p` moving at `v` that stands for
 /// `length_m` of wire along tangent `t` (unit).
 #[inline]
 fn wire_load(
     lift: &LineLift,
+    medium: &Medium,
     p: &Vector3<f64>,
     v: &Vector3<f64>,
     t: &Vector3<f64>,
     length_m: f64,
 ) -> WireLoad {
     let spec = lift.spec();
-    let g = lift.lift().gravity_m_s2();
+    let g = medium.g_m_s2;
     let wet = if length_m > 0.0 {
         (p.z / length_m + 0.5).clamp(0.0, 1.0)
     } else {
         f64::from(p.z > 0.0)
     };
-    let rho = spec.water_density_kg_m3;
-    let a_w = spec.displaced_area_m2();
+    let rho = medium.rho_kg_m3;
+    let a_w = medium.displaced_area_m2;
     let mut force_n = Vector3::new(
         0.0,
         0.0,
@@ -104,7 +128,7 @@ fn wire_load(
     }
     WireLoad {
         force_n,
-        added_mass_kg: wet * spec.added_mass_per_length_kg_m() * length_m,
+        added_mass_kg: wet * medium.added_mass_kg_m * length_m,
     }
 }
 
@@ -117,7 +141,7 @@ pub fn static_wire_load(
     t: &Vector3<f64>,
     length_m: f64,
 ) -> Vector3<f64> {
-    wire_load(lift, p, &Vector3::zeros(), t, length_m).force_n
+    wire_load(lift, &Medium::of(lift), p, &Vector3::zeros(), t, length_m).force_n
 }
 
 /// The mean of two unit vectors, normalised (the first if they cancel).
@@ -177,6 +201,7 @@ pub fn evaluate(
     let mut payload_accel = Vector3::zeros();
     // Every segment but the top one has the mesh's length.
     let interior = axial(lift, s);
+    let medium = Medium::of(lift);
     for i in 0..=n {
         let upper = if i == n { tip } else { point(i + 1) };
         let seg = if i == n {
@@ -204,7 +229,7 @@ pub fn evaluate(
             // the one-segment wire, which has no mass and no volume).
             let (wire_n, m_wire) = if spec.is_distributed() {
                 let half = 0.5 * seg_len(0);
-                let w = wire_load(lift, &lower.0, &lower.1, &seg.unit, half);
+                let w = wire_load(lift, &medium, &lower.0, &lower.1, &seg.unit, half);
                 (w.force_n, mu * half)
             } else {
                 (Vector3::zeros(), 0.0)
@@ -224,7 +249,7 @@ pub fn evaluate(
             let j = i - 1;
             let len = 0.5 * (s + seg_len(i));
             let t = tangent(&b.unit, &seg.unit);
-            let wire = wire_load(lift, &lower.0, &lower.1, &t, len);
+            let wire = wire_load(lift, &medium, &lower.0, &lower.1, &t, len);
             let f = pull_up - b.unit * b.tension_n + wire.force_n;
             let m = mu * len;
             let ft = f.dot(&t);
