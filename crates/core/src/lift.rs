@@ -275,6 +275,17 @@ pub trait LiftModel {
     /// The outputs at state `x` (consistent with the derivative).
     fn outputs(&self, x: &Self::State, input: &LiftInput) -> LiftOutputs;
 
+    /// The wire's tension at the payload, N: [`Self::outputs`]'
+    /// `tension_n`, which depends on the state, the crane tip, the winch
+    /// command and the load-path offset of `input`, not on its
+    /// hydrodynamic fields (external force, added masses, submerged
+    /// fraction), which may be left at their defaults. The default
+    /// evaluates the outputs; a model may compute the tension alone (the
+    /// engine measures it every step before the controller acts).
+    fn payload_tension_n(&self, x: &Self::State, input: &LiftInput) -> f64 {
+        self.outputs(x, input).tension_n
+    }
+
     /// How much further below the crane tip the payload hangs at state
     /// `x` under the static load `load_n` (N: its weight less its
     /// buoyancy) than under its weight in air, m: a compensator's change

@@ -320,11 +320,14 @@ impl LiftSystem {
         }
     }
 
-    fn evaluate(&self, x: &LiftState, input: &LiftInput) -> (LiftState, LiftOutputs) {
+    /// The wire from the tip down to the payload at `x`: its unit vector
+    /// (NED, tip to payload), tip-to-payload distance (m), stretch (m) and
+    /// stretch rate (m/s), stiffness (N/m) and tension (N).
+    #[inline]
+    fn wire_state(&self, x: &LiftState, input: &LiftInput) -> WireState {
         let p = Vector3::new(x[0], x[1], x[2]);
         let v = Vector3::new(x[3], x[4], x[5]);
-        let l_raw = x[IDX_PAYOUT];
-        let l = l_raw.max(MIN_LENGTH_M);
+        let l = x[IDX_PAYOUT].max(MIN_LENGTH_M);
         let ld = x[IDX_PAYOUT_RATE];
         let rel = p - input.tip_position_m.v;
         let d = rel.norm();
@@ -337,7 +340,29 @@ impl LiftSystem {
         let ed = u.dot(&(v - input.tip_velocity_m_s.v)) - ld;
         let k = self.wire.stiffness_n_m(l);
         let c = self.wire.damping_n_s_m(l, self.mass_kg);
-        let t = Wire::tension_n(k, c, e, ed);
+        WireState {
+            unit: u,
+            distance_m: d,
+            stretch_m: e,
+            stretch_rate_m_s: ed,
+            stiffness_n_m: k,
+            tension_n: Wire::tension_n(k, c, e, ed),
+        }
+    }
+
+    fn evaluate(&self, x: &LiftState, input: &LiftInput) -> (LiftState, LiftOutputs) {
+        let v = Vector3::new(x[3], x[4], x[5]);
+        let l_raw = x[IDX_PAYOUT];
+        let l = l_raw.max(MIN_LENGTH_M);
+        let ld = x[IDX_PAYOUT_RATE];
+        let WireState {
+            unit: u,
+            distance_m: d,
+            stretch_m: e,
+            stretch_rate_m_s: ed,
+            stiffness_n_m: k,
+            tension_n: t,
+        } = self.wire_state(x, input);
         let f_w = t * (1.0 + e.max(0.0) / (2.0 * l));
         let drive = self.winch.drive(&input.winch, l_raw, ld, f_w);
         let f = Vector3::new(0.0, 0.0, self.mass_kg * self.gravity_m_s2) - u * t
@@ -371,8 +396,23 @@ impl LiftSystem {
     }
 }
 
+/// [`LiftSystem::wire_state`]'s result.
+struct WireState {
+    unit: Vector3<f64>,
+    distance_m: f64,
+    stretch_m: f64,
+    stretch_rate_m_s: f64,
+    stiffness_n_m: f64,
+    tension_n: f64,
+}
+
 impl liftsim_core::lift::LiftModel for LiftSystem {
     type State = LiftState;
+
+    #[inline]
+    fn payload_tension_n(&self, x: &LiftState, input: &LiftInput) -> f64 {
+        self.wire_state(x, input).tension_n
+    }
 
     fn mass_kg(&self) -> f64 {
         self.mass_kg

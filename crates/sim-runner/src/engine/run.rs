@@ -276,8 +276,9 @@ impl<M: Models> Engine<M> {
         self.lift.mass_kg() * self.lift.gravity_m_s2() + still.buoyancy_n.z()
     }
 
-    /// True measurements at an instant.
-    fn truth(&self, now: &Instant, x: &State<M>, out: &LiftOutputs) -> Measurements {
+    /// True measurements at an instant, the wire's tension at the payload
+    /// being `tension_n` (N).
+    fn truth(&self, now: &Instant, x: &State<M>, tension_n: f64) -> Measurements {
         let tip = now.tip;
         let p = self.lift.payload_position_m(x);
         let v = self.lift.payload_velocity_m_s(x);
@@ -309,7 +310,7 @@ impl<M: Models> Engine<M> {
             payload_depth_m: p.z(),
             payload_clearance_m: -(p.z() + self.half_height_m) - zeta,
             payload_above_deck_m: above_deck,
-            tension_n: out.tension_n,
+            tension_n,
             payout_m,
             payout_rate_m_s,
             deck_up_m: deck_up,
@@ -468,8 +469,8 @@ impl<M: Models> Engine<M> {
                 payout_rate_ff_rate_m_s2: 0.0,
                 load_path_offset,
             };
-            let (out_prev, _) = dynamics.outputs(Stage::Start, &x);
-            let mut truth = self.truth(&cur, &x, &out_prev);
+            let tension_prev_n = dynamics.start_tension_n(&x);
+            let mut truth = self.truth(&cur, &x, tension_prev_n);
             if offset.position_m.z() != 0.0 || offset.velocity_m_s.z() != 0.0 {
                 // The compensators see the tip's motion without the second
                 // actuator's own vertical offset (control::measurements:
@@ -525,13 +526,7 @@ impl<M: Models> Engine<M> {
             if let Some(w) = &mut self.wheel {
                 let payload = self.lift.payload_position_m(&x);
                 let (u0, u_rate) = w.step(
-                    &wheel_input(
-                        &cur,
-                        payload,
-                        out_prev.tension_n,
-                        w,
-                        self.lift.gravity_m_s2(),
-                    ),
+                    &wheel_input(&cur, payload, tension_prev_n, w, self.lift.gravity_m_s2()),
                     dt,
                 );
                 let [ex, ey] = w.config().axis_body();

@@ -169,6 +169,23 @@ impl<M: Models> StepDynamics<'_, M> {
         }
     }
 
+    /// The wire's tension at the payload at the step's start for state
+    /// `x`, N ([`LiftModel::payload_tension_n`]: the tip, the winch command
+    /// and the load-path offset of [`Self::evaluate`]'s input at
+    /// [`Stage::Start`], no hydrodynamics).
+    pub fn start_tension_n(&self, x: &<M::Lift as LiftModel>::State) -> f64 {
+        let s = &self.stages[index(Stage::Start)];
+        let input = LiftInput {
+            tip_position_m: s.tip.position_m,
+            tip_velocity_m_s: s.tip.velocity_m_s,
+            winch: self.winch,
+            load_path_offset_m: self.load_path_offset[0],
+            load_path_offset_rate_m_s: self.load_path_offset[1],
+            ..LiftInput::default()
+        };
+        self.lift.payload_tension_n(x, &input)
+    }
+
     /// The lift's outputs at `stage` for state `x`.
     pub fn outputs(
         &self,

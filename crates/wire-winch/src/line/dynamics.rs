@@ -91,6 +91,55 @@ impl Medium {
     }
 }
 
+/// Segment `i` of the sweep at state `x` (0 at the payload, `x.nodes` the
+/// top one, up to the tip over the deck wire and paid out by the winch)
+/// from point `lower` up to point `upper` (position, velocity), the
+/// interior segments' stiffness and damping being `interior` ([`axial`]).
+#[inline]
+fn sweep_segment(
+    lift: &LineLift,
+    x: &LineState,
+    i: usize,
+    lower: (Vector3<f64>, Vector3<f64>),
+    upper: (Vector3<f64>, Vector3<f64>),
+    interior: (f64, f64),
+) -> Segment {
+    let n = x.nodes;
+    if i == n {
+        let l_top = lift.top_length_m(x.values[6], n);
+        segment(
+            axial(lift, l_top),
+            lower,
+            upper,
+            l_top,
+            lift.deck_m(),
+            x.values[7],
+        )
+    } else {
+        segment(
+            interior,
+            lower,
+            upper,
+            lift.spec().segment_length_m,
+            0.0,
+            0.0,
+        )
+    }
+}
+
+/// The wire's tension at the payload at `x` under `input`, N: the lowest
+/// segment's, as [`evaluate`] gives it.
+pub fn payload_tension_n(lift: &LineLift, x: &LineState, input: &LiftInput) -> f64 {
+    let payload = (x.vec3(0), x.vec3(3));
+    let upper = if x.nodes == 0 {
+        (input.tip_position_m.v, input.tip_velocity_m_s.v)
+    } else {
+        (x.node_position(0), x.node_velocity(0))
+    };
+    let interior = axial(lift, lift.spec().segment_length_m);
+    sweep_segment(lift, x, 0, payload, upper, interior).tension_n
+}
+
 /// The wire's own loads on a node at `p` moving at `v` that stands for
 /// `length_m` of wire along tangent `t` (unit).
 #[inline]
@@ -204,11 +253,7 @@ pub fn evaluate(
     let medium = Medium::of(lift);
     for i in 0..=n {
         let upper = if i == n { tip } else { point(i + 1) };
-        let seg = if i == n {
-            segment(axial(lift, l_top), lower, upper, l_top, deck, ld)
-        } else {
-            segment(interior, lower, upper, s, 0.0, 0.0)
-        };
+        let seg = sweep_segment(lift, x, i, lower, upper, interior);
         stretch_sum += seg.stretch_m;
         stretch_rate_sum += seg.stretch_rate_m_s;
         if let Some(p) = profile.as_deref_mut()

@@ -295,6 +295,11 @@ impl LiftModel for LineLift {
         dynamics::evaluate(self, x, input, Some(dx), None);
     }
 
+    #[inline]
+    fn payload_tension_n(&self, x: &LineState, input: &LiftInput) -> f64 {
+        dynamics::payload_tension_n(self, x, input)
+    }
+
     fn outputs(&self, x: &LineState, input: &LiftInput) -> LiftOutputs {
         let mut out = dynamics::evaluate(self, x, input, None, None);
         out.swing =
