@@ -19,6 +19,7 @@ pub mod atomic;
 pub mod error;
 pub mod plots;
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 pub use atomic::{AtomicFiles, write_atomic};
@@ -26,6 +27,7 @@ pub use error::Error;
 use liftsim_scenario::{RunResult, Summary};
 use sim_runner::Sample;
 use sim_runner::profile::TensionProfile;
+use sim_runner::sample::OPTIONAL_COLUMNS;
 
 /// The columns of `tension_profile.csv`, in order: the depth asked for,
 /// when and how deep the payload's lowest point was at the snapshot, the
@@ -69,59 +71,125 @@ pub fn tension_profile_csv(profiles: &[TensionProfile]) -> Result<Vec<u8>, Error
     })
 }
 
-/// `timeseries.csv` contents: a header row of [`Sample`]'s field names,
-/// then one row per sample; an optional column
-/// ([`sim_runner::sample::OPTIONAL_COLUMNS`]: deck, compensator) is left
-/// out when it is `NaN` throughout (the run has no such part).
+/// `timeseries.csv` contents ([`write_timeseries_csv`], in memory).
 pub fn timeseries_csv(samples: &[Sample]) -> Result<Vec<u8>, Error> {
+    let mut out = Vec::with_capacity(samples.len() * 256 + 512);
+    write_timeseries_csv(samples, &mut out)?;
+    Ok(out)
+}
+
+/// Writes `timeseries.csv` for `samples` to `w` row by row, without
+/// holding it in memory: a header of [`sample_columns`], one row per
+/// sample, less the optional columns ([`sim_runner::sample::OPTIONAL_COLUMNS`])
+/// that are `NaN` in every sample.
+pub fn write_timeseries_csv(samples: &[Sample], w: &mut dyn Write) -> Result<(), Error> {
     let err = |e: csv::Error| Error::Render {
         what: "timeseries.csv".into(),
         message: e.to_string(),
     };
-    let mut w = csv::Writer::from_writer(Vec::with_capacity(samples.len() * 256 + 512));
+    let mut present = [false; OPTIONAL_COLUMNS.len()];
+    for s in samples {
+        for (p, v) in present.iter_mut().zip(s.optional_values()) {
+            *p |= !v.is_nan();
+        }
+    }
+    let drop: Vec<bool> = sample_columns()
+        .iter()
+        .map(|c| {
+            OPTIONAL_COLUMNS
+                .iter()
+                .position(|o| o == c)
+                .is_some_and(|k| !samples.is_empty() && !present[k])
+        })
+        .collect();
+    let mut out = csv::Writer::from_writer(DropColumns::new(w, drop));
     if samples.is_empty() {
         // serde writes the header with the first record; write it by hand.
-        w.write_record(sample_columns()).map_err(err)?;
+        out.write_record(sample_columns()).map_err(err)?;
     }
     for s in samples {
-        w.serialize(s).map_err(err)?;
+        out.serialize(s).map_err(err)?;
     }
-    let full = w.into_inner().map_err(|e| Error::Render {
-        what: "timeseries.csv".into(),
-        message: e.to_string(),
-    })?;
-    if samples.is_empty() {
-        return Ok(full);
-    }
-    let mut r = csv::Reader::from_reader(full.as_slice());
-    let header = r.headers().map_err(err)?.clone();
-    let rows: Vec<csv::StringRecord> = r.records().collect::<Result<_, _>>().map_err(err)?;
-    let absent: Vec<usize> = header
-        .iter()
-        .enumerate()
-        .filter(|(_, c)| sim_runner::sample::OPTIONAL_COLUMNS.contains(c))
-        .filter(|(i, _)| rows.iter().all(|row| row.get(*i) == Some("NaN")))
-        .map(|(i, _)| i)
-        .collect();
-    if absent.is_empty() {
-        return Ok(full);
-    }
-    let keep = |rec: &csv::StringRecord| -> csv::StringRecord {
-        rec.iter()
-            .enumerate()
-            .filter(|(i, _)| !absent.contains(i))
-            .map(|(_, v)| v)
-            .collect()
-    };
-    let mut w = csv::Writer::from_writer(Vec::with_capacity(full.len()));
-    w.write_record(&keep(&header)).map_err(err)?;
-    for row in &rows {
-        w.write_record(&keep(row)).map_err(err)?;
-    }
-    w.into_inner().map_err(|e| Error::Render {
+    out.flush().map_err(|e| Error::Render {
         what: "timeseries.csv".into(),
         message: e.to_string(),
     })
+}
+
+/// Passes CSV text through to a writer leaving out the columns marked in
+/// `drop` (by index), for text whose fields hold no comma, quote or line
+/// break (numbers, booleans and column names, as [`Sample`]'s are).
+struct DropColumns<'a> {
+    inner: &'a mut dyn Write,
+    drop: Vec<bool>,
+    /// The current field's index in its row.
+    field: usize,
+    /// Whether no byte of the current field has been seen.
+    at_field_start: bool,
+    /// Fields written in the current row.
+    kept_in_row: usize,
+    /// The bytes to pass on, per call.
+    out: Vec<u8>,
+}
+
+impl<'a> DropColumns<'a> {
+    fn new(inner: &'a mut dyn Write, drop: Vec<bool>) -> Self {
+        Self {
+            inner,
+            drop,
+            field: 0,
+            at_field_start: true,
+            kept_in_row: 0,
+            out: Vec::new(),
+        }
+    }
+
+    fn keeps(&self) -> bool {
+        !self.drop.get(self.field).copied().unwrap_or(false)
+    }
+
+    /// Starts the current field: its separator when it is kept and not the
+    /// row's first kept one.
+    fn open_field(&mut self) {
+        if self.keeps() {
+            if self.kept_in_row > 0 {
+                self.out.push(b',');
+            }
+            self.kept_in_row += 1;
+        }
+        self.at_field_start = false;
+    }
+}
+
+impl Write for DropColumns<'_> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.out.clear();
+        for &b in buf {
+            if self.at_field_start && (b != b'\n' || self.field > 0) {
+                self.open_field();
+            }
+            match b {
+                b',' => {
+                    self.field += 1;
+                    self.at_field_start = true;
+                }
+                b'\n' => {
+                    self.out.push(b'\n');
+                    self.field = 0;
+                    self.kept_in_row = 0;
+                    self.at_field_start = true;
+                }
+                _ if self.keeps() => self.out.push(b),
+                _ => {}
+            }
+        }
+        self.inner.write_all(&self.out)?;
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
 }
 
 /// Every column of `timeseries.csv`, in order.
@@ -148,8 +216,9 @@ pub enum Plots {
 }
 
 /// Writes `dir/timeseries.csv`, `dir/summary.json` and (optionally)
-/// `dir/plots/*.svg`, all-or-nothing: everything is rendered in memory
-/// first, then staged as temporary files, then renamed into place.
+/// `dir/plots/*.svg`, all-or-nothing: each file is written to a temporary
+/// sibling (the time series streamed row by row, the rest rendered in
+/// memory first), then they are all renamed into place.
 pub fn write_run_outputs(
     dir: &Path,
     samples: &[Sample],
@@ -195,7 +264,9 @@ fn run_files(
     plots: Plots,
 ) -> Result<AtomicFiles, Error> {
     let mut files = AtomicFiles::new();
-    files.add(dir.join("timeseries.csv"), timeseries_csv(samples)?);
+    files.stream(dir.join("timeseries.csv"), |w| {
+        write_timeseries_csv(samples, w)
+    })?;
     let json = summary.to_json().map_err(|e| Error::Render {
         what: "summary.json".into(),
         message: e.to_string(),

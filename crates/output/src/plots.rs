@@ -34,7 +34,7 @@ fn render_err(what: &str, e: impl std::fmt::Display) -> Error {
 }
 
 /// The line of `f(sample)` against the sample time, s, leaving out
-/// non-finite values.
+/// non-finite values, at most [`MAX_LINE_POINTS`] points ([`envelope`]).
 pub fn line(
     samples: &[Sample],
     label: &'static str,
@@ -44,12 +44,51 @@ pub fn line(
     Line {
         label,
         color,
-        points: samples
-            .iter()
-            .map(|s| (s.t_s, f(s)))
-            .filter(|(_, y)| y.is_finite())
-            .collect(),
+        points: envelope(samples, |s| (s.t_s, f(s))),
     }
+}
+
+/// Most points of a [`line`]: four per pixel of the plot's width.
+pub const MAX_LINE_POINTS: usize = 4 * SIZE.0 as usize;
+
+/// The finite points `point(s)` of `samples` in order, all of them up to
+/// [`MAX_LINE_POINTS`] samples; beyond, the samples are cut into
+/// `MAX_LINE_POINTS / 2` runs of consecutive ones and each run gives its
+/// lowest and its highest point (the first of equals, in time order), so
+/// that the line's envelope at the plot's resolution is the full series'
+/// and its size does not grow with the run's length.
+pub fn envelope(samples: &[Sample], point: impl Fn(&Sample) -> (f64, f64)) -> Vec<(f64, f64)> {
+    let finite = |s: &Sample| Some(point(s)).filter(|(x, y)| x.is_finite() && y.is_finite());
+    let n = samples.len();
+    if n <= MAX_LINE_POINTS {
+        return samples.iter().filter_map(finite).collect();
+    }
+    let runs = MAX_LINE_POINTS / 2;
+    let mut out = Vec::with_capacity(MAX_LINE_POINTS);
+    for r in 0..runs {
+        let run = &samples[r * n / runs..(r + 1) * n / runs];
+        let mut lo: Option<(usize, (f64, f64))> = None;
+        let mut hi: Option<(usize, (f64, f64))> = None;
+        for (i, p) in run
+            .iter()
+            .enumerate()
+            .filter_map(|(i, s)| Some((i, finite(s)?)))
+        {
+            if lo.is_none_or(|(_, q)| p.1 < q.1) {
+                lo = Some((i, p));
+            }
+            if hi.is_none_or(|(_, q)| p.1 > q.1) {
+                hi = Some((i, p));
+            }
+        }
+        match (lo, hi) {
+            (Some(a), Some(b)) if a.0 < b.0 => out.extend([a.1, b.1]),
+            (Some(a), Some(b)) if a.0 > b.0 => out.extend([b.1, a.1]),
+            (Some(a), _) => out.push(a.1),
+            _ => {}
+        }
+    }
+    out
 }
 
 /// The SI prefix for values up to `max_abs` in unit `unit` (`N`, `W`):
@@ -452,6 +491,52 @@ pub fn tension_profile_plot(profiles: &[TensionProfile]) -> Result<String, Error
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Up to the limit every finite point is kept; beyond it the line is
+    /// bounded, in time order, and keeps each run's extremes (the global
+    /// ones among them), whatever the run's length.
+    #[test]
+    fn long_lines_keep_their_envelope_in_bounded_points() {
+        let samples = |n: usize| -> Vec<Sample> {
+            (0..n)
+                .map(|i| Sample {
+                    t_s: 0.05 * i as f64,
+                    wire_tension_n: if i % 97 == 3 {
+                        f64::NAN
+                    } else {
+                        (0.37 * i as f64).sin() * (1.0 + (i % 1000) as f64)
+                    },
+                    ..Sample::default()
+                })
+                .collect()
+        };
+        let short = samples(MAX_LINE_POINTS);
+        let l = line(&short, "t", RGBColor(0, 0, 0), |s| s.wire_tension_n);
+        let finite = short
+            .iter()
+            .filter(|s| s.wire_tension_n.is_finite())
+            .count();
+        assert_eq!(l.points.len(), finite);
+        for n in [MAX_LINE_POINTS + 1, 96_000, 400_000] {
+            let long = samples(n);
+            let l = line(&long, "t", RGBColor(0, 0, 0), |s| s.wire_tension_n);
+            assert!(l.points.len() <= MAX_LINE_POINTS, "{n}: {}", l.points.len());
+            assert!(l.points.len() >= MAX_LINE_POINTS / 2, "{n}");
+            assert!(
+                l.points.windows(2).all(|w| w[0].0 < w[1].0),
+                "{n}: time order"
+            );
+            let ys = long
+                .iter()
+                .map(|s| s.wire_tension_n)
+                .filter(|y| y.is_finite());
+            let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+                (a.min(y), b.max(y))
+            });
+            assert!(l.points.iter().any(|p| p.1 == lo) && l.points.iter().any(|p| p.1 == hi));
+            assert!(l.points.iter().all(|p| p.1.is_finite()));
+        }
+    }
 
     #[test]
     fn prefixes_and_ticks_read_like_an_engineer_writes_them() {

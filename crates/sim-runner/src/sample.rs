@@ -100,6 +100,23 @@ pub const OPTIONAL_COLUMNS: [&str; 10] = [
 ];
 
 impl Sample {
+    /// The values of the optional columns, in the order of
+    /// [`OPTIONAL_COLUMNS`].
+    pub fn optional_values(&self) -> [f64; OPTIONAL_COLUMNS.len()] {
+        [
+            self.payload_to_deck_m,
+            self.deck_vz_up_m_s,
+            self.compensator_stroke_m,
+            self.compensator_gas_pressure_pa,
+            self.compensator_force_n,
+            self.compensator_dissipated_power_w,
+            self.compensator_active_power_w,
+            self.payload_to_seabed_m,
+            self.seabed_force_up_n,
+            self.wire_top_tension_n,
+        ]
+    }
+
     /// A sample with only the compensator columns set from `c` (`NaN`
     /// without a compensator; the active power `NaN` when it is passive),
     /// the rest as [`Sample::default`].
