@@ -46,7 +46,8 @@ pub fn check_rao(scenario: &Path, toml_path: &str, rao: &Path) -> Result<(), Sce
         .extension()
         .and_then(|e| e.to_str())
         .is_some_and(|e| e.eq_ignore_ascii_case("json"));
-    if is_json && let Err(e) = serde_json::from_slice::<serde_json::Value>(&bytes) {
+    // Syntax only (no tree is built): the importer reads the fields.
+    if is_json && let Err(e) = serde_json::from_slice::<serde::de::IgnoredAny>(&bytes) {
         return Err(fail(format!("is not valid JSON: {e}")));
     }
     let is_netcdf = rao.extension().and_then(|e| e.to_str()) == Some("nc");

@@ -190,13 +190,20 @@ impl<M: Models> Prescribed<M> {
         self.vessel_grid.state()
     }
 
+    /// The controller's `offset`, held at constant velocity, evaluated
+    /// `since_step_s` after the start of the step (what [`Self::tip`]
+    /// displaces the tip by).
+    pub fn offset_at(offset: &TipOffset, since_step_s: f64) -> TipOffset {
+        TipOffset {
+            position_m: offset.position_m + offset.velocity_m_s * since_step_s,
+            velocity_m_s: offset.velocity_m_s,
+        }
+    }
+
     /// The crane tip in NED for vessel state `vessel` with the controller's
     /// `offset` evaluated `since_step_s` after the start of the step.
     pub fn tip(&self, vessel: &VesselState, offset: &TipOffset, since_step_s: f64) -> TipMotionNed {
-        let at = TipOffset {
-            position_m: offset.position_m + offset.velocity_m_s * since_step_s,
-            velocity_m_s: offset.velocity_m_s,
-        };
+        let at = Self::offset_at(offset, since_step_s);
         self.crane.tip_motion(self.time_s(), vessel, &at)
     }
 

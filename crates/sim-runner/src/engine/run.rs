@@ -434,6 +434,8 @@ impl<M: Models> Engine<M> {
             ..WinchCommand::default()
         };
         let mut cur = self.prescribed.instant(&offset, 0.0);
+        // The tip offset `cur.tip` is displaced by.
+        let mut cur_offset = Prescribed::<M>::offset_at(&offset, 0.0);
         let progress_every = (self.n_steps / 100).max(1);
         let mut x = self.state.clone();
         let mut rk4 = Rk4::new(&x);
@@ -533,7 +535,11 @@ impl<M: Models> Engine<M> {
                 offset.position_m += Vec3::new(ex * u0, ey * u0, 0.0);
                 offset.velocity_m_s += Vec3::new(ex * u_rate, ey * u_rate, 0.0);
             }
-            cur.tip = self.prescribed.tip(&cur.vessel, &offset, 0.0);
+            // The controller's offset moves the tip (unchanged when it is
+            // the one `cur` was evaluated with).
+            if Prescribed::<M>::offset_at(&offset, 0.0) != cur_offset {
+                cur.tip = self.prescribed.tip(&cur.vessel, &offset, 0.0);
+            }
             if n == 0 {
                 // Start in the state the controller asks for: the payload
                 // hangs in equilibrium at the commanded payout, moving with
@@ -601,6 +607,7 @@ impl<M: Models> Engine<M> {
                 dynamics.derivative(stage, xs, dx)
             });
             cur = end;
+            cur_offset = Prescribed::<M>::offset_at(&offset, dt);
             self.lift
                 .between_steps(&mut x, cur.tip.position_m, cur.tip.velocity_m_s);
 
