@@ -33,7 +33,7 @@ use wire_winch::{SaturationCounters, SlackMonitor};
 use super::midpoint::midpoint;
 use super::prescribed::{Instant, Prescribed};
 use super::setup::{EngineSetup, Models};
-use super::stage::{StageEval, StepDynamics};
+use super::stage::{StageEval, StepDynamics, start_tension_n};
 use crate::Error;
 use crate::metrics::{Metrics, MetricsAccumulator, MetricsConfig};
 use crate::reference::ReferencePath;
@@ -457,21 +457,7 @@ impl<M: Models> Engine<M> {
                 op.payout_rate_m_s += step / dt;
                 extension_payout += step;
             }
-            let mut dynamics = StepDynamics::<M> {
-                lift: &self.lift,
-                hydro: &self.hydro,
-                deck: self.prescribed.deck().map(|d| d.contact),
-                current: self.current.as_ref(),
-                seabed: self.seabed,
-                dt_s: dt,
-                stages: [cur; 3],
-                winch,
-                payout_ref_rate_m_s: 0.0,
-                payout_ref_accel_m_s2: 0.0,
-                payout_rate_ff_rate_m_s2: 0.0,
-                load_path_offset,
-            };
-            let tension_prev_n = dynamics.start_tension_n(&x);
+            let tension_prev_n = start_tension_n(&self.lift, &cur, winch, load_path_offset, &x);
             let mut truth = self.truth(&cur, &x, tension_prev_n);
             if offset.position_m.z() != 0.0 || offset.velocity_m_s.z() != 0.0 {
                 // The compensators see the tip's motion without the second
@@ -547,21 +533,30 @@ impl<M: Models> Engine<M> {
                 x = self.start_state(&cur, cmd.payout_ref_m, cmd.payout_rate_ref_m_s)?;
             }
 
-            // 2. record at t with the command in force.
-            dynamics.winch = winch;
-            dynamics.load_path_offset = load_path_offset;
-            dynamics.payout_ref_rate_m_s = cmd.payout_rate_ref_m_s;
-            // The reference's and the feed-forward's slopes over the step
-            // (a backward difference from the controller; the operator's
-            // exact acceleration for position feed-forward).
+            // 2. record at t with the command in force. The reference's and
+            //    the feed-forward's slopes over the step: a backward
+            //    difference from the controller; the operator's exact
+            //    acceleration for position feed-forward.
             let finite_or_zero = |a: f64| if a.is_finite() { a } else { 0.0 };
-            dynamics.payout_ref_accel_m_s2 = finite_or_zero(cmd.payout_accel_ref_m_s2);
-            dynamics.payout_rate_ff_rate_m_s2 = if self.velocity_feedforward {
-                dynamics.payout_ref_accel_m_s2
-            } else {
-                finite_or_zero(-self.reference.at(t).accel_up_m_s2)
+            let payout_ref_accel_m_s2 = finite_or_zero(cmd.payout_accel_ref_m_s2);
+            let mut dynamics = StepDynamics::<M> {
+                lift: &self.lift,
+                hydro: &self.hydro,
+                deck: self.prescribed.deck().map(|d| d.contact),
+                current: self.current.as_ref(),
+                seabed: self.seabed,
+                dt_s: dt,
+                stages: [&cur; 3],
+                winch,
+                payout_ref_rate_m_s: cmd.payout_rate_ref_m_s,
+                payout_ref_accel_m_s2,
+                payout_rate_ff_rate_m_s2: if self.velocity_feedforward {
+                    payout_ref_accel_m_s2
+                } else {
+                    finite_or_zero(-self.reference.at(t).accel_up_m_s2)
+                },
+                load_path_offset,
             };
-            dynamics.stages = [cur; 3];
             let (out, eval) = dynamics.outputs(Stage::Start, &x);
             let s = self.sample(&cur, &x, &out, &eval, reference_m);
             metrics.push(&s);
@@ -602,7 +597,7 @@ impl<M: Models> Engine<M> {
             let mid = midpoint(&cur, &end, dt, self.prescribed.sea_midpoint());
 
             // 4. integrate.
-            dynamics.stages = [cur, mid, end];
+            dynamics.stages = [&cur, &mid, &end];
             rk4.step(&mut x, dt, |stage, xs, dx| {
                 dynamics.derivative(stage, xs, dx)
             });

@@ -51,8 +51,9 @@ pub struct StepDynamics<'a, M: Models> {
     pub seabed: Option<Seabed>,
     /// Step, s.
     pub dt_s: f64,
-    /// Prescribed inputs at the start, the midpoint and the end of the step.
-    pub stages: [Instant; 3],
+    /// Prescribed inputs at the start, the midpoint and the end of the step
+    /// (borrowed: the engine's instants are not copied per stage).
+    pub stages: [&'a Instant; 3],
     /// Winch command at the start of the step.
     pub winch: WinchCommand,
     /// Rate of the winch's payout reference over the step, m/s: the
@@ -93,6 +94,30 @@ pub struct StageEval {
     pub above_seabed_m: f64,
 }
 
+/// The wire's tension at the payload, N, of `lift` at state `x` at instant
+/// `now` under the winch command `winch` with the load path's active
+/// element at `load_path_offset` (m, m/s): [`LiftModel::payload_tension_n`]
+/// with the lift input [`StepDynamics::evaluate`] gives at
+/// [`Stage::Start`], less its hydrodynamic fields (the tension does not
+/// depend on them).
+pub fn start_tension_n<L: LiftModel>(
+    lift: &L,
+    now: &Instant,
+    winch: WinchCommand,
+    load_path_offset: [f64; 2],
+    x: &L::State,
+) -> f64 {
+    let input = LiftInput {
+        tip_position_m: now.tip.position_m,
+        tip_velocity_m_s: now.tip.velocity_m_s,
+        winch,
+        load_path_offset_m: load_path_offset[0],
+        load_path_offset_rate_m_s: load_path_offset[1],
+        ..LiftInput::default()
+    };
+    lift.payload_tension_n(x, &input)
+}
+
 /// The index of `stage` in [`StepDynamics::stages`].
 fn index(stage: Stage) -> usize {
     match stage {
@@ -105,7 +130,7 @@ fn index(stage: Stage) -> usize {
 impl<M: Models> StepDynamics<'_, M> {
     /// The input and force terms at `stage` for state `x`.
     pub fn evaluate(&self, stage: Stage, x: &<M::Lift as LiftModel>::State) -> StageEval {
-        let s = &self.stages[index(stage)];
+        let s = self.stages[index(stage)];
         let center = self.lift.payload_position_m(x);
         let velocity = self.lift.payload_velocity_m_s(x);
         let mut water = s.water;
@@ -167,23 +192,6 @@ impl<M: Models> StepDynamics<'_, M> {
             seabed_force_n,
             above_seabed_m,
         }
-    }
-
-    /// The wire's tension at the payload at the step's start for state
-    /// `x`, N ([`LiftModel::payload_tension_n`]: the tip, the winch command
-    /// and the load-path offset of [`Self::evaluate`]'s input at
-    /// [`Stage::Start`], no hydrodynamics).
-    pub fn start_tension_n(&self, x: &<M::Lift as LiftModel>::State) -> f64 {
-        let s = &self.stages[index(Stage::Start)];
-        let input = LiftInput {
-            tip_position_m: s.tip.position_m,
-            tip_velocity_m_s: s.tip.velocity_m_s,
-            winch: self.winch,
-            load_path_offset_m: self.load_path_offset[0],
-            load_path_offset_rate_m_s: self.load_path_offset[1],
-            ..LiftInput::default()
-        };
-        self.lift.payload_tension_n(x, &input)
     }
 
     /// The lift's outputs at `stage` for state `x`.
