@@ -211,7 +211,7 @@ pub trait SeaModel {
     /// chooses, incrementally (the move is small: one or two steps of the
     /// payload's motion), and returns the kinematics there with their
     /// horizontal gradients, bitwise [`Self::kinematics_and_gradient`]'s
-    /// after the move (the move's own pass over the components gives them).
+    /// after the move.
     fn move_probe(
         &self,
         probe: &mut Self::Probe,

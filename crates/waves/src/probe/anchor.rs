@@ -33,11 +33,7 @@
 use crate::{AnchorFactors, WaveRealisation};
 use liftsim_core::phasor::PhasorClock;
 
-use super::{WAVE_LANES, WaveRow};
-
-/// The fused lanes' value, rate and acceleration sums and their horizontal
-/// gradients (`[axis][order][lane]`).
-pub type Sums = ([[f64; WAVE_LANES]; 3], [[[f64; WAVE_LANES]; 3]; 2]);
+use super::WaveRow;
 
 /// Largest `|angle|` (rad) for the Taylor series of [`small_sin_cos`] and
 /// [`small_sinh_cosh`]; beyond it the exact functions are called.
@@ -294,20 +290,9 @@ impl FollowingAnchor {
     }
 
     /// Moves the anchor to NED depth `z_m` (clamped; exact resync every
-    /// [`RESYNC_MOVES`] calls), writes every component's four fused-pass
-    /// coefficients (elevation, velocity north, east, up) into `rows`, and
-    /// returns the four lanes' value, rate and acceleration at the clock's
-    /// time with their horizontal gradients for the components' wave
-    /// vectors `wavevector_rad_m` (rad/m, NED), with exactly the arithmetic
-    /// (and order) of the fused pass ([`WaveRow::accumulate_with_gradient`]).
-    pub fn move_vertically(
-        &mut self,
-        waves: &WaveRealisation,
-        z_m: f64,
-        rows: &mut [WaveRow],
-        wavevector_rad_m: &[[f64; 2]],
-        clock: &PhasorClock,
-    ) -> Sums {
+    /// [`RESYNC_MOVES`] calls) and writes every component's four fused-pass
+    /// coefficients (elevation, velocity north, east, up) into `rows`.
+    pub fn move_vertically(&mut self, waves: &WaveRealisation, z_m: f64, rows: &mut [WaveRow]) {
         let z = waves.clamped_depth_m(z_m);
         self.moves += 1;
         let dz = if self.moves >= RESYNC_MOVES {
@@ -330,8 +315,8 @@ impl FollowingAnchor {
         }
         liftsim_core::simd::widest(
             #[inline(always)]
-            || self.write_rows(rows, wavevector_rad_m, clock),
-        )
+            || self.write_rows(rows),
+        );
     }
 
     #[inline(always)]
@@ -346,39 +331,35 @@ impl FollowingAnchor {
         }
     }
 
-    /// Writes the rows from the factors and sums them at the clock's time
-    /// with their gradients (as `responses_with_gradient`).
+    /// Writes the rows from the factors, chunk by chunk.
     #[inline(always)]
-    fn write_rows(
-        &self,
-        rows: &mut [WaveRow],
-        wavevector_rad_m: &[[f64; 2]],
-        clock: &PhasorClock,
-    ) -> Sums {
-        let mut sums = [[0.0; WAVE_LANES]; 3];
-        let mut grad = [[[0.0; WAVE_LANES]; 3]; 2];
+    fn write_rows(&self, rows: &mut [WaveRow]) {
         let n = self.n.min(rows.len());
-        for (((row, u), (i, &wi)), &kxy) in rows[..n]
-            .iter_mut()
-            .zip(clock.phasors())
-            .zip(clock.omega_rad_s().iter().enumerate())
-            .zip(wavevector_rad_m)
+        let phasors = self.e_re.iter().zip(&self.e_im);
+        let horizontal = self.awc.iter().zip(&self.aws).zip(&self.ch);
+        let vertical = self.aw.iter().zip(&self.sh).zip(&self.amp);
+        let chunks = phasors.zip(horizontal).zip(vertical);
+        for (rc, (((er, ei), ((awc, aws), ch)), ((aw, sh), amp))) in
+            rows[..n].chunks_mut(CHUNK).zip(chunks)
         {
-            let (c, j) = (i / CHUNK, i % CHUNK);
-            let (er, ei) = (self.e_re[c][j], self.e_im[c][j]);
-            let (hc, hs, v) = (
-                self.awc[c][j] * self.ch[c][j],
-                self.aws[c][j] * self.ch[c][j],
-                self.aw[c][j] * self.sh[c][j],
-            );
-            let a = self.amp[c][j];
-            *row = WaveRow {
-                re: [a * er, hc * er, hs * er, -v * ei],
-                im: [a * ei, hc * ei, hs * ei, v * er],
+            let row = |j: usize| {
+                let (hc, hs, v) = (awc[j] * ch[j], aws[j] * ch[j], aw[j] * sh[j]);
+                let (a, er, ei) = (amp[j], er[j], ei[j]);
+                WaveRow {
+                    re: [a * er, hc * er, hs * er, -v * ei],
+                    im: [a * ei, hc * ei, hs * ei, v * er],
+                }
             };
-            row.accumulate_with_gradient(*u, wi, kxy, &mut sums, &mut grad);
+            if let Ok(full) = <&mut [WaveRow; CHUNK]>::try_from(&mut *rc) {
+                for (j, r) in full.iter_mut().enumerate() {
+                    *r = row(j);
+                }
+            } else {
+                for (j, r) in rc.iter_mut().enumerate() {
+                    *r = row(j);
+                }
+            }
         }
-        (sums, grad)
     }
 }
 
@@ -431,13 +412,6 @@ mod tests {
             let mut f = FollowingAnchor::new(&waves, 1.0, 2.0, 3.0);
             let n = waves.components().len();
             let mut rows = vec![WaveRow::default(); n];
-            let kxy: Vec<[f64; 2]> = (0..n)
-                .map(|i| {
-                    let (cd, sd) = waves.direction_cos_sin(i);
-                    let k = waves.components()[i].wavenumber_rad_m;
-                    [k * cd, k * sd]
-                })
-                .collect();
             let (mut x, mut y, mut z) = (1.0, 2.0, 3.0);
             for m in 0..5000 {
                 let t = f64::from(m) * 0.01;
@@ -449,7 +423,7 @@ mod tests {
                 for (g, e) in el.iter().zip(exact_el) {
                     assert!((g - e).abs() < 1e-11, "{g} vs {e}");
                 }
-                f.move_vertically(&waves, z, &mut rows, &kxy, &clock);
+                f.move_vertically(&waves, z, &mut rows);
             }
             let el = waves.point_coefficients(x, y);
             let v = waves.velocity_coefficients(x, y, z);

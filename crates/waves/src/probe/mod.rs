@@ -28,7 +28,7 @@ use liftsim_core::wave::{
 use liftsim_core::{Ned, Vec3};
 use nalgebra::Complex;
 
-use self::anchor::{FollowingAnchor, Sums};
+use self::anchor::FollowingAnchor;
 use crate::{Stretching, VelocityCoefficients, WaveRealisation, wheeler_depth_m};
 
 pub use self::anchor::{RESYNC_MOVES, SMALL_ANGLE, small_sin_cos, small_sinh_cosh};
@@ -130,6 +130,10 @@ fn responses(rows: &[WaveRow], clock: &PhasorClock) -> [[f64; WAVE_LANES]; 3] {
         },
     )
 }
+
+/// The fused lanes' value, rate and acceleration sums and their horizontal
+/// gradients (`[axis][order][lane]`).
+type Sums = ([[f64; WAVE_LANES]; 3], [[[f64; WAVE_LANES]; 3]; 2]);
 
 /// As [`responses`], and the horizontal gradients of every lane's value,
 /// rate and acceleration (`[axis][order][lane]`,
@@ -304,14 +308,8 @@ impl SeaModel for WaveRealisation {
         let (z, zeta) = depth_m(surface);
         let z = self.kinematics_depth_m(z, zeta);
         probe.position_m = Vec3::new(x_m, y_m, z);
-        let (sums, grad) = probe.follower.move_vertically(
-            self,
-            z,
-            &mut probe.rows,
-            &probe.wavevector_rad_m,
-            clock,
-        );
-        (sea_from_sums(sums), gradient_from_sums(grad))
+        probe.follower.move_vertically(self, z, &mut probe.rows);
+        self.kinematics_and_gradient(probe, clock)
     }
 
     fn kinematics(&self, probe: &WaveProbe, clock: &PhasorClock) -> SeaKinematics {
