@@ -347,7 +347,16 @@ impl PayloadShape {
 pub fn circle_segment_area(r_m: f64, h_m: f64) -> f64 {
     let c = ((r_m - h_m) / r_m).clamp(-1.0, 1.0);
     let s = (h_m * (2.0 * r_m - h_m)).max(0.0).sqrt();
-    r_m * r_m * c.acos() - (r_m - h_m) * s
+    // acos(-1) = pi and acos(1) = 0 exactly: the whole circle (a payload
+    // fully submerged, most of a lowering) and none need no library call.
+    let angle = if c == -1.0 {
+        core::f64::consts::PI
+    } else if c == 1.0 {
+        0.0
+    } else {
+        c.acos()
+    };
+    r_m * r_m * angle - (r_m - h_m) * s
 }
 
 /// C1 smoothstep `f = 3 u^2 - 2 u^3`, `u = h / l` clamped to [0, 1], and

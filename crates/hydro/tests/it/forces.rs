@@ -683,3 +683,24 @@ fn thesis_preset_reproduces_eq_5_2_fully_submerged() {
         max_relative = 1e-12
     );
 }
+
+/// The circle segment's area at its ends is the acos formula's bit for bit
+/// (no acos call there), and half the circle at mid-height.
+#[test]
+fn circle_segment_ends_are_exact() {
+    use hydro::shape::circle_segment_area;
+    let r = 1.25_f64;
+    let formula = |h: f64| {
+        let c = ((r - h) / r).clamp(-1.0, 1.0);
+        r * r * c.acos() - (r - h) * (h * (2.0 * r - h)).max(0.0).sqrt()
+    };
+    for h in [0.0, 2.0 * r, 3.0 * r, -1.0, 0.3, r, 2.0 * r - 1e-9] {
+        assert_eq!(circle_segment_area(r, h), formula(h), "h = {h}");
+    }
+    let half = 0.5 * core::f64::consts::PI * r * r;
+    assert!((circle_segment_area(r, r) - half).abs() < 1e-15);
+    assert_eq!(
+        circle_segment_area(r, 2.0 * r),
+        core::f64::consts::PI * r * r
+    );
+}
