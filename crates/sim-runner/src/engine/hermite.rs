@@ -73,9 +73,51 @@ pub fn interpolate(w: &Weights, f0: [f64; 3], f1: [f64; 3]) -> [f64; 3] {
     [dot(&w[0]), dot(&w[1]), dot(&w[2])]
 }
 
+/// [`interpolate`] for `N` signals at once, given order-major
+/// (`f[order][signal]`: values, rates, accelerations): per signal bitwise
+/// [`interpolate`], in loops over the signals that vectorise.
+#[inline]
+pub fn interpolate_all<const N: usize>(
+    w: &Weights,
+    f0: &[[f64; N]; 3],
+    f1: &[[f64; N]; 3],
+) -> [[f64; N]; 3] {
+    let mut out = [[0.0; N]; 3];
+    for (o, r) in out.iter_mut().zip(w) {
+        for (s, v) in o.iter_mut().enumerate() {
+            *v = r[0] * f0[0][s]
+                + r[1] * f1[0][s]
+                + r[2] * f0[1][s]
+                + r[3] * f1[1][s]
+                + r[4] * f0[2][s]
+                + r[5] * f1[2][s];
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Many signals at once are bitwise one at a time.
+    #[test]
+    fn all_signals_at_once_are_bitwise_one_at_a_time() {
+        let f0 = [[0.3, -1.7, 2.9], [4.1, 0.05, -0.6], [9.0, -3.3, 0.7]];
+        let f1 = [[-0.2, 1.1, 2.0], [3.9, -0.45, 0.6], [8.0, 2.5, -0.1]];
+        for j in 0..=7 {
+            let w = weights(f64::from(j) / 7.0, 0.05);
+            let all = interpolate_all(&w, &f0, &f1);
+            for s in 0..3 {
+                let one = interpolate(
+                    &w,
+                    [f0[0][s], f0[1][s], f0[2][s]],
+                    [f1[0][s], f1[1][s], f1[2][s]],
+                );
+                assert_eq!([all[0][s], all[1][s], all[2][s]], one);
+            }
+        }
+    }
 
     /// Exact (to rounding) for every polynomial up to degree 5, at every
     /// fraction, for the value, the rate and the acceleration; not for

@@ -45,11 +45,12 @@ use crate::Error;
 /// x 3), each as `[value, rate, acceleration]`.
 const SIGNALS: usize = 12;
 
-/// The sea at one grid instant: [`SIGNALS`] and the elevation at the
-/// recorded fixed point.
+/// The sea at one grid instant: [`SIGNALS`] (order-major:
+/// `signals[order][signal]`, for [`hermite::interpolate_all`]) and the
+/// elevation at the recorded fixed point.
 #[derive(Clone, Copy, Debug, Default)]
 struct Knot {
-    signals: [[f64; 3]; SIGNALS],
+    signals: [[f64; SIGNALS]; 3],
     origin: [f64; 3],
 }
 
@@ -75,7 +76,10 @@ impl Knot {
             signals[7 + 3 * axis] = c(|v| v.y());
             signals[8 + 3 * axis] = c(|v| v.z());
         }
-        Self { signals, origin }
+        Self {
+            signals: core::array::from_fn(|o| core::array::from_fn(|s| signals[s][o])),
+            origin,
+        }
     }
 }
 
@@ -179,13 +183,8 @@ impl<S: SeaModel> SeaGrid<S> {
 
     /// The signals at weights `w`, corrected to the track at fraction `s`.
     fn at(&self, w: &Weights, s: f64) -> SeaKinematics {
-        let mut out = [[0.0; 3]; SIGNALS];
-        for (o, (a, b)) in out
-            .iter_mut()
-            .zip(self.start.signals.iter().zip(&self.end.signals))
-        {
-            *o = hermite::interpolate(w, *a, *b);
-        }
+        let all = hermite::interpolate_all(w, &self.start.signals, &self.end.signals);
+        let out: [[f64; 3]; SIGNALS] = core::array::from_fn(|s| [all[0][s], all[1][s], all[2][s]]);
         let (k, g) = unpack(&out);
         k + g.change(self.track_start_m * (1.0 - 2.0 * s))
     }

@@ -102,18 +102,7 @@ impl VesselGrid {
             return self.start;
         }
         let w = &self.weights[self.j as usize];
-        let (a, b) = (&self.start_eta, &self.end_eta);
-        let mut eta = [[0.0; 6]; 3];
-        for dof in 0..6 {
-            let v = hermite::interpolate(
-                w,
-                [a[0][dof], a[1][dof], a[2][dof]],
-                [b[0][dof], b[1][dof], b[2][dof]],
-            );
-            for (order, e) in eta.iter_mut().enumerate() {
-                e[dof] = v[order];
-            }
-        }
+        let eta = hermite::interpolate_all(w, &self.start_eta, &self.end_eta);
         VesselState::from_eta(&eta[0], &eta[1], &eta[2])
     }
 
