@@ -35,7 +35,7 @@ fn axial(lift: &LineLift, length_m: f64) -> (f64, f64) {
 /// `length_m` with stiffness and damping `(k, c)` ([`axial`]), with
 /// `extra_m` of fixed geometric length (the deck wire of the top segment)
 /// and payout rate `payout_rate_m_s` (top segment only).
-#[inline]
+#[inline(always)]
 fn segment(
     (k, c): (f64, f64),
     a: (Vector3<f64>, Vector3<f64>),
@@ -95,7 +95,7 @@ impl Medium {
 /// top one, up to the tip over the deck wire and paid out by the winch)
 /// from point `lower` up to point `upper` (position, velocity), the
 /// interior segments' stiffness and damping being `interior` ([`axial`]).
-#[inline]
+#[inline(always)]
 fn sweep_segment(
     lift: &LineLift,
     x: &LineState,
@@ -142,7 +142,7 @@ pub fn payload_tension_n(lift: &LineLift, x: &LineState, input: &LiftInput) -> f
 
 /// The wire's own loads on a node at `p` moving at `v` that stands for
 /// `length_m` of wire along tangent `t` (unit).
-#[inline]
+#[inline(always)]
 fn wire_load(
     lift: &LineLift,
     medium: &Medium,
