@@ -1,9 +1,10 @@
 //! The step loop: measure, control, integrate, record.
 //!
 //! Per step `t -> t + dt`:
-//! 1. wire-winch outputs at `t` give the true tension, payout and swing;
-//!    the true measurements go through the [`SensorSuite`] to the
-//!    controller, which returns the command held over the step;
+//! 1. the wire's tension at the payload at `t` ([`start_tension_n`]),
+//!    the payout and the wire's angles give the true measurements, which
+//!    go through the [`SensorSuite`] to the controller, which returns the
+//!    command held over the step (the tip moves by its offsets);
 //! 2. the prescribed inputs at `t + dt` are taken from the coarse grid
 //!    ([`Prescribed`]) with the command's tip offsets, and those at
 //!    `t + dt/2` interpolated ([`super::midpoint`]);
