@@ -109,15 +109,19 @@ impl MeasurementChannel {
             }
             None => truth,
         };
-        let n = self.delay.len();
         if !self.filled {
             self.delay.fill(x);
             self.filled = true;
         }
         self.delay[self.head] = x;
-        self.head = (self.head + 1) % n;
+        // The ring's next slot (a compare, not an integer division: this
+        // runs for every channel at every step).
+        self.head += 1;
+        if self.head == self.delay.len() {
+            self.head = 0;
+        }
         // Oldest sample: the one written n - 1 steps ago.
-        let out = self.delay[self.head % n];
+        let out = self.delay[self.head];
         if self.noise_std > 0.0 {
             out + self.noise_std * self.gaussian()
         } else {

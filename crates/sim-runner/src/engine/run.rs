@@ -438,6 +438,10 @@ impl<M: Models> Engine<M> {
         // The tip offset `cur.tip` is displaced by.
         let mut cur_offset = Prescribed::<M>::offset_at(&offset, 0.0);
         let progress_every = (self.n_steps / 100).max(1);
+        // The next steps that record a sample and report progress (counted,
+        // not found by an integer division every step).
+        let mut next_record = 0;
+        let mut next_progress = progress_every;
         let mut x = self.state.clone();
         let mut rk4 = Rk4::new(&x);
         // A set-down: whether the payload has touched the seabed, and when
@@ -563,7 +567,11 @@ impl<M: Models> Engine<M> {
             metrics.push(&s);
             slack.update(t, out.tension_n);
             saturation.record(&out.drive.flags);
-            if (n % self.record_every == 0 || n == self.n_steps) && samples.len() < capacity {
+            let record = n == next_record;
+            if record {
+                next_record += self.record_every;
+            }
+            if (record || n == self.n_steps) && samples.len() < capacity {
                 samples.push(Sample {
                     wave_at_origin_up_m: self.prescribed.wave_at_origin_up_m(),
                     ..s
@@ -616,12 +624,13 @@ impl<M: Models> Engine<M> {
                 );
                 self.prescribed.reanchor_ahead(p, v, &self.hydro, &mut cur);
             }
-            if (n + 1) % progress_every == 0
-                && progress((n + 1) as f64 / self.n_steps as f64).is_break()
-            {
-                return Err(Error::Interrupted {
-                    t_s: (n + 1) as f64 * dt,
-                });
+            if n + 1 == next_progress {
+                next_progress += progress_every;
+                if progress((n + 1) as f64 / self.n_steps as f64).is_break() {
+                    return Err(Error::Interrupted {
+                        t_s: (n + 1) as f64 * dt,
+                    });
+                }
             }
         }
         if progress(1.0).is_break() {
