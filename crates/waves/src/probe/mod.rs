@@ -41,6 +41,12 @@ const LANE_NORTH: usize = 1;
 const LANE_EAST: usize = 2;
 const LANE_UP: usize = 3;
 
+/// One component's factors of the gradient sums: its horizontal wave
+/// vector `k (cos dir, sin dir)` (rad/m, NED north and east), and the same
+/// times `w` and times `w^2` (`w` its frequency, rad/s), each product
+/// taken once, as `(k w)` and `(k (w w))`.
+pub type GradientFactors = [[f64; 2]; 3];
+
 /// One component's coefficients of the fused wave pass, real and
 /// imaginary parts split so the lanes are contiguous.
 #[derive(Clone, Copy, Debug, Default)]
@@ -70,31 +76,32 @@ impl WaveRow {
 
     /// As [`Self::accumulate`], and adds the horizontal gradients of every
     /// lane's value, rate and acceleration to `grad` (`[axis][order][lane]`)
-    /// for the component's wave vector `kxy_rad_m` (north, east): with
-    /// `z = c u`, `d/dx Re z = Re(-i k_x z) = k_x Im z`, so the gradient's
-    /// sums are `k_x Im z`, its rate `k_x w Re z`, its acceleration
-    /// `-k_x w^2 Im z` (and the same with `k_y`). The value sums are
-    /// bitwise [`Self::accumulate`]'s.
+    /// for the component's [`GradientFactors`]: with `z = c u`,
+    /// `d/dx Re z = Re(-i k_x z) = k_x Im z`, so the gradient's sums are
+    /// `k_x Im z`, its rate `k_x w Re z`, its acceleration `-k_x w^2 Im z`
+    /// (and the same with `k_y`). The value sums are bitwise
+    /// [`Self::accumulate`]'s.
     #[inline(always)]
     pub fn accumulate_with_gradient(
         &self,
         u: Complex<f64>,
         w_rad_s: f64,
-        kxy_rad_m: [f64; 2],
+        factors: &GradientFactors,
         sums: &mut [[f64; WAVE_LANES]; 3],
         grad: &mut [[[f64; WAVE_LANES]; 3]; 2],
     ) {
         let w2 = w_rad_s * w_rad_s;
         let [val, rate, acc] = sums;
+        let [k, kw, kw2] = factors;
         for j in 0..WAVE_LANES {
             let (zr, zi) = self.lane(j, u);
             val[j] += zr;
             rate[j] -= w_rad_s * zi;
             acc[j] -= w2 * zr;
-            for (g, &k) in grad.iter_mut().zip(&kxy_rad_m) {
-                g[0][j] += k * zi;
-                g[1][j] += k * w_rad_s * zr;
-                g[2][j] -= k * w2 * zi;
+            for (axis, g) in grad.iter_mut().enumerate() {
+                g[0][j] += k[axis] * zi;
+                g[1][j] += kw[axis] * zr;
+                g[2][j] -= kw2[axis] * zi;
             }
         }
     }
@@ -142,7 +149,7 @@ type Sums = ([[f64; WAVE_LANES]; 3], [[[f64; WAVE_LANES]; 3]; 2]);
 #[inline(never)]
 fn responses_with_gradient(
     rows: &[WaveRow],
-    wavevector_rad_m: &[[f64; 2]],
+    factors: &[GradientFactors],
     clock: &PhasorClock,
 ) -> Sums {
     liftsim_core::simd::widest(
@@ -151,8 +158,8 @@ fn responses_with_gradient(
             let mut sums = [[0.0; WAVE_LANES]; 3];
             let mut grad = [[[0.0; WAVE_LANES]; 3]; 2];
             let (u, w) = (clock.phasors(), clock.omega_rad_s());
-            for (((row, u), &w), &kxy) in rows.iter().zip(u).zip(w).zip(wavevector_rad_m) {
-                row.accumulate_with_gradient(*u, w, kxy, &mut sums, &mut grad);
+            for (((row, u), &w), f) in rows.iter().zip(u).zip(w).zip(factors) {
+                row.accumulate_with_gradient(*u, w, f, &mut sums, &mut grad);
             }
             (sums, grad)
         },
@@ -194,9 +201,8 @@ fn sea_from_sums([val, rate, acc]: [[f64; WAVE_LANES]; 3]) -> SeaKinematics {
 pub struct WaveProbe {
     /// The fused pass's coefficients.
     rows: Vec<WaveRow>,
-    /// Each component's horizontal wave vector `k (cos dir, sin dir)`,
-    /// rad/m, NED (for the gradients).
-    wavevector_rad_m: Vec<[f64; 2]>,
+    /// Each component's factors of the gradient sums.
+    gradient_factors: Vec<GradientFactors>,
     /// The incremental mover.
     follower: FollowingAnchor,
     /// Scratch for exact placement: elevation and velocity coefficients.
@@ -261,11 +267,14 @@ impl SeaModel for WaveRealisation {
         let zero = Complex::new(0.0, 0.0);
         let mut probe = WaveProbe {
             rows: vec![WaveRow::default(); n],
-            wavevector_rad_m: (0..n)
+            gradient_factors: (0..n)
                 .map(|i| {
                     let (cd, sd) = self.direction_cos_sin(i);
-                    let k = self.components()[i].wavenumber_rad_m;
-                    [k * cd, k * sd]
+                    let c = &self.components()[i];
+                    let (k, w) = (c.wavenumber_rad_m, c.omega_rad_s);
+                    let kxy = [k * cd, k * sd];
+                    let w2 = w * w;
+                    [kxy, kxy.map(|k| k * w), kxy.map(|k| k * w2)]
                 })
                 .collect(),
             follower: FollowingAnchor::new(self, p_m.x(), p_m.y(), p_m.z()),
@@ -321,7 +330,7 @@ impl SeaModel for WaveRealisation {
         probe: &WaveProbe,
         clock: &PhasorClock,
     ) -> (SeaKinematics, SeaGradient) {
-        let (sums, grad) = responses_with_gradient(&probe.rows, &probe.wavevector_rad_m, clock);
+        let (sums, grad) = responses_with_gradient(&probe.rows, &probe.gradient_factors, clock);
         (sea_from_sums(sums), gradient_from_sums(grad))
     }
 
