@@ -51,7 +51,6 @@ use crate::lift::LiftSystem;
 use crate::line::modes::periods;
 use crate::line::{LineModes, ModeInput};
 use crate::payload::swing_angles;
-use crate::wire::Wire;
 
 /// Number of states of [`CompensatedState`].
 pub const COMPENSATED_STATES: usize = 16;
@@ -76,20 +75,6 @@ const MIN_LENGTH_M: f64 = 1e-3;
 pub struct CompensatedLift {
     lift: LiftSystem,
     cyl: Cylinder,
-}
-
-/// The wire between its top and its end.
-struct WireLeg {
-    /// Unit vector from top to end, NED.
-    unit: Vector3<f64>,
-    stretch_m: f64,
-    stretch_rate_m_s: f64,
-    stiffness_n_m: f64,
-    tension_n: f64,
-    /// Pull on the drum, N (the plain lift's).
-    drum_force_n: f64,
-    /// Distance from top to end, m.
-    length_m: f64,
 }
 
 /// Everything the derivative and the outputs share.
@@ -168,40 +153,6 @@ impl CompensatedLift {
         self.cyl.static_stroke_m(force_n)
     }
 
-    /// The wire from `top` to `end` (each a position and a velocity, NED)
-    /// at payout `[l, l']`, carrying `carried_kg` below it.
-    fn wire(
-        &self,
-        top: [Vector3<f64>; 2],
-        end: [Vector3<f64>; 2],
-        payout: [f64; 2],
-        carried_kg: f64,
-    ) -> WireLeg {
-        let l = payout[0].max(MIN_LENGTH_M);
-        let rel = end[0] - top[0];
-        let length_m = rel.norm();
-        let unit = if length_m > 1e-9 {
-            rel / length_m
-        } else {
-            Vector3::new(0.0, 0.0, 1.0)
-        };
-        let stretch_m = self.lift.winch().spec().deck_wire_length_m + length_m - l;
-        let stretch_rate_m_s = unit.dot(&(end[1] - top[1])) - payout[1];
-        let wire = self.lift.wire();
-        let stiffness_n_m = wire.stiffness_n_m(l);
-        let c = wire.damping_n_s_m(l, carried_kg);
-        let tension_n = Wire::tension_n(stiffness_n_m, c, stretch_m, stretch_rate_m_s);
-        WireLeg {
-            unit,
-            stretch_m,
-            stretch_rate_m_s,
-            stiffness_n_m,
-            tension_n,
-            drum_force_n: tension_n * (1.0 + stretch_m.max(0.0) / (2.0 * l)),
-            length_m,
-        }
-    }
-
     fn evaluate(&self, x: &CompensatedState, input: &LiftInput) -> Eval {
         let g = self.lift.gravity_m_s2();
         let m = self.lift.mass_kg();
@@ -223,7 +174,9 @@ impl CompensatedLift {
             CompensatorMount::InLine => {
                 let h = Vector3::new(x[IDX_ROD], x[IDX_ROD + 1], x[IDX_ROD + 2]);
                 let hv = Vector3::new(x[IDX_ROD_VEL], x[IDX_ROD_VEL + 1], x[IDX_ROD_VEL + 2]);
-                leg = self.wire([tip, tip_v], [h, hv], [l_raw, ld], m + mc);
+                leg = self
+                    .lift
+                    .wire_leg([tip, tip_v], [h, hv], [l_raw, ld], m + mc);
                 let rel = p - h;
                 let s = rel.norm();
                 let w = if s > 1e-9 { rel / s } else { zhat };
@@ -245,7 +198,7 @@ impl CompensatedLift {
                 let zqd = x[IDX_ROD_VEL + 2];
                 let q = Vector3::new(tip.x, tip.y, zq);
                 let qv = Vector3::new(tip_v.x, tip_v.y, zqd);
-                leg = self.wire([q, qv], [p, v], [l_raw, ld], m);
+                leg = self.lift.wire_leg([q, qv], [p, v], [l_raw, ld], m);
                 let xs = zq - tip.z;
                 let xsd = zqd - tip_v.z;
                 (comp, integral_rate) =

@@ -320,50 +320,62 @@ impl LiftSystem {
         }
     }
 
-    /// The wire from the tip down to the payload at `x`: its unit vector
-    /// (NED, tip to payload), tip-to-payload distance (m), stretch (m) and
-    /// stretch rate (m/s), stiffness (N/m) and tension (N).
+    /// The wire from `top` to `end` (each a position and a velocity, NED)
+    /// at payout `[l, l']`, carrying `carried_kg` below it (for the wire's
+    /// damping ratio).
     #[inline]
-    fn wire_state(&self, x: &LiftState, input: &LiftInput) -> WireState {
-        let p = Vector3::new(x[0], x[1], x[2]);
-        let v = Vector3::new(x[3], x[4], x[5]);
-        let l = x[IDX_PAYOUT].max(MIN_LENGTH_M);
-        let ld = x[IDX_PAYOUT_RATE];
-        let rel = p - input.tip_position_m.v;
-        let d = rel.norm();
-        let u = if d > 1e-9 {
-            rel / d
+    pub(crate) fn wire_leg(
+        &self,
+        top: [Vector3<f64>; 2],
+        end: [Vector3<f64>; 2],
+        payout: [f64; 2],
+        carried_kg: f64,
+    ) -> WireLeg {
+        let l = payout[0].max(MIN_LENGTH_M);
+        let rel = end[0] - top[0];
+        let length_m = rel.norm();
+        let unit = if length_m > 1e-9 {
+            rel / length_m
         } else {
             Vector3::new(0.0, 0.0, 1.0)
         };
-        let e = self.winch.spec().deck_wire_length_m + d - l;
-        let ed = u.dot(&(v - input.tip_velocity_m_s.v)) - ld;
-        let k = self.wire.stiffness_n_m(l);
-        let c = self.wire.damping_n_s_m(l, self.mass_kg);
-        WireState {
-            unit: u,
-            distance_m: d,
-            stretch_m: e,
-            stretch_rate_m_s: ed,
-            stiffness_n_m: k,
-            tension_n: Wire::tension_n(k, c, e, ed),
+        let stretch_m = self.winch.spec().deck_wire_length_m + length_m - l;
+        let stretch_rate_m_s = unit.dot(&(end[1] - top[1])) - payout[1];
+        let stiffness_n_m = self.wire.stiffness_n_m(l);
+        let c = self.wire.damping_n_s_m(l, carried_kg);
+        let tension_n = Wire::tension_n(stiffness_n_m, c, stretch_m, stretch_rate_m_s);
+        WireLeg {
+            unit,
+            stretch_m,
+            stretch_rate_m_s,
+            stiffness_n_m,
+            tension_n,
+            drum_force_n: tension_n * (1.0 + stretch_m.max(0.0) / (2.0 * l)),
+            length_m,
         }
+    }
+
+    /// The wire from the crane tip down to the payload at `x`.
+    #[inline]
+    fn payload_leg(&self, x: &LiftState, input: &LiftInput) -> WireLeg {
+        self.wire_leg(
+            [input.tip_position_m.v, input.tip_velocity_m_s.v],
+            [
+                Vector3::new(x[0], x[1], x[2]),
+                Vector3::new(x[3], x[4], x[5]),
+            ],
+            [x[IDX_PAYOUT], x[IDX_PAYOUT_RATE]],
+            self.mass_kg,
+        )
     }
 
     fn evaluate(&self, x: &LiftState, input: &LiftInput) -> (LiftState, LiftOutputs) {
         let v = Vector3::new(x[3], x[4], x[5]);
         let l_raw = x[IDX_PAYOUT];
-        let l = l_raw.max(MIN_LENGTH_M);
         let ld = x[IDX_PAYOUT_RATE];
-        let WireState {
-            unit: u,
-            distance_m: d,
-            stretch_m: e,
-            stretch_rate_m_s: ed,
-            stiffness_n_m: k,
-            tension_n: t,
-        } = self.wire_state(x, input);
-        let f_w = t * (1.0 + e.max(0.0) / (2.0 * l));
+        let leg = self.payload_leg(x, input);
+        let (u, t) = (leg.unit, leg.tension_n);
+        let f_w = leg.drum_force_n;
         let drive = self.winch.drive(&input.winch, l_raw, ld, f_w);
         let f = Vector3::new(0.0, 0.0, self.mass_kg * self.gravity_m_s2) - u * t
             + input.external_force_n.v;
@@ -379,13 +391,13 @@ impl LiftSystem {
         let out = LiftOutputs {
             tension_n: t,
             wire_force_on_drum_n: f_w,
-            stretch_m: e,
-            stretch_rate_m_s: ed,
-            stiffness_n_m: k,
+            stretch_m: leg.stretch_m,
+            stretch_rate_m_s: leg.stretch_rate_m_s,
+            stiffness_n_m: leg.stiffness_n_m,
             slack: t <= 0.0,
             swl_exceeded: t > self.wire.swl_n(),
             mbl_exceeded: t > self.wire.mbl_n(),
-            hanging_length_m: d,
+            hanging_length_m: leg.length_m,
             payload_accel_m_s2: Vec3::from_vector(a),
             swing: SwingAngles::default(), // filled by `outputs` only
             drive,
@@ -396,14 +408,22 @@ impl LiftSystem {
     }
 }
 
-/// [`LiftSystem::wire_state`]'s result.
-struct WireState {
-    unit: Vector3<f64>,
-    distance_m: f64,
-    stretch_m: f64,
-    stretch_rate_m_s: f64,
-    stiffness_n_m: f64,
-    tension_n: f64,
+/// The wire between its top and its end ([`LiftSystem::wire_leg`]).
+pub(crate) struct WireLeg {
+    /// Unit vector from top to end, NED.
+    pub unit: Vector3<f64>,
+    /// Stretch, m.
+    pub stretch_m: f64,
+    /// Stretch rate, m/s.
+    pub stretch_rate_m_s: f64,
+    /// Axial stiffness, N/m.
+    pub stiffness_n_m: f64,
+    /// Tension, N.
+    pub tension_n: f64,
+    /// Pull on the drum, N.
+    pub drum_force_n: f64,
+    /// Distance from top to end, m.
+    pub length_m: f64,
 }
 
 impl liftsim_core::lift::LiftModel for LiftSystem {
@@ -411,7 +431,7 @@ impl liftsim_core::lift::LiftModel for LiftSystem {
 
     #[inline]
     fn payload_tension_n(&self, x: &LiftState, input: &LiftInput) -> f64 {
-        self.wire_state(x, input).tension_n
+        self.payload_leg(x, input).tension_n
     }
 
     fn mass_kg(&self) -> f64 {
