@@ -93,7 +93,8 @@ pub fn write_timeseries_csv(samples: &[Sample], w: &mut dyn Write) -> Result<(),
             *p |= !v.is_nan();
         }
     }
-    let drop: Vec<bool> = sample_columns()
+    let columns = sample_columns();
+    let drop: Vec<bool> = columns
         .iter()
         .map(|c| {
             OPTIONAL_COLUMNS
@@ -105,7 +106,7 @@ pub fn write_timeseries_csv(samples: &[Sample], w: &mut dyn Write) -> Result<(),
     let mut out = csv::Writer::from_writer(DropColumns::new(w, drop));
     if samples.is_empty() {
         // serde writes the header with the first record; write it by hand.
-        out.write_record(sample_columns()).map_err(err)?;
+        out.write_record(&columns).map_err(err)?;
     }
     for s in samples {
         out.serialize(s).map_err(err)?;

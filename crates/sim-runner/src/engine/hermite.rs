@@ -66,16 +66,15 @@ pub fn weights(s: f64, h_s: f64) -> Weights {
 /// interval's start and `f1` at its end, with weights `w` ([`weights`]).
 #[inline]
 pub fn interpolate(w: &Weights, f0: [f64; 3], f1: [f64; 3]) -> [f64; 3] {
-    let f = [f0[0], f1[0], f0[1], f1[1], f0[2], f1[2]];
-    let dot = |r: &[f64; 6]| {
-        r[0] * f[0] + r[1] * f[1] + r[2] * f[2] + r[3] * f[3] + r[4] * f[4] + r[5] * f[5]
-    };
-    [dot(&w[0]), dot(&w[1]), dot(&w[2])]
+    let one = |f: [f64; 3]| f.map(|v| [v]);
+    interpolate_all(w, &one(f0), &one(f1)).map(|[v]| v)
 }
 
-/// [`interpolate`] for `N` signals at once, given order-major
-/// (`f[order][signal]`: values, rates, accelerations): per signal bitwise
-/// [`interpolate`], in loops over the signals that vectorise.
+/// Values, rates and accelerations of `N` signals at once, given
+/// order-major at both ends (`f[order][signal]`), with weights `w`: each
+/// output the weights' dot product with the start's and end's value, rate
+/// and acceleration, in that order, in loops over the signals that
+/// vectorise ([`interpolate`] is the one-signal case).
 #[inline]
 pub fn interpolate_all<const N: usize>(
     w: &Weights,

@@ -57,53 +57,55 @@ struct Knot {
 impl Knot {
     /// The signals of kinematics `k` with gradient `g`.
     fn new(k: &SeaKinematics, g: &SeaGradient, origin: [f64; 3]) -> Self {
-        let mut signals = [[0.0; 3]; SIGNALS];
         let s = k.surface;
-        signals[0] = [s.elevation_up_m, s.rate_up_m_s, s.accel_up_m_s2];
-        let (v, a, j) = (
+        let surface = [s.elevation_up_m, s.rate_up_m_s, s.accel_up_m_s2];
+        let water = [
             k.water.velocity_m_s,
             k.water.acceleration_m_s2,
             k.water_jerk_m_s3,
-        );
-        signals[1] = [v.x(), a.x(), j.x()];
-        signals[2] = [v.y(), a.y(), j.y()];
-        signals[3] = [v.z(), a.z(), j.z()];
-        for axis in 0..2 {
-            signals[4 + axis] = g.surface[axis];
-            let w = &g.water[axis];
-            let c = |f: fn(&Vec3<Ned>) -> f64| [f(&w[0]), f(&w[1]), f(&w[2])];
-            signals[6 + 3 * axis] = c(|v| v.x());
-            signals[7 + 3 * axis] = c(|v| v.y());
-            signals[8 + 3 * axis] = c(|v| v.z());
-        }
-        Self {
-            signals: core::array::from_fn(|o| core::array::from_fn(|s| signals[s][o])),
-            origin,
-        }
+        ];
+        let signals = core::array::from_fn(|o| {
+            let (w, gx, gy) = (water[o], g.water[0][o], g.water[1][o]);
+            [
+                surface[o],
+                w.x(),
+                w.y(),
+                w.z(),
+                g.surface[0][o],
+                g.surface[1][o],
+                gx.x(),
+                gx.y(),
+                gx.z(),
+                gy.x(),
+                gy.y(),
+                gy.z(),
+            ]
+        });
+        Self { signals, origin }
     }
 }
 
-/// The kinematics and gradient from interpolated signals.
-fn unpack(out: &[[f64; 3]; SIGNALS]) -> (SeaKinematics, SeaGradient) {
-    let v = |o: usize| Vec3::new(out[1][o], out[2][o], out[3][o]);
+/// The kinematics and gradient from interpolated signals (order-major, as
+/// [`Knot::signals`]).
+fn unpack(out: &[[f64; SIGNALS]; 3]) -> (SeaKinematics, SeaGradient) {
+    let v = |o: usize, i: usize| Vec3::new(out[o][i], out[o][i + 1], out[o][i + 2]);
     let k = SeaKinematics {
         surface: SurfaceKinematics {
             elevation_up_m: out[0][0],
-            rate_up_m_s: out[0][1],
-            accel_up_m_s2: out[0][2],
+            rate_up_m_s: out[1][0],
+            accel_up_m_s2: out[2][0],
         },
         water: ParticleKinematics {
-            velocity_m_s: v(0),
-            acceleration_m_s2: v(1),
+            velocity_m_s: v(0, 1),
+            acceleration_m_s2: v(1, 1),
         },
-        water_jerk_m_s3: v(2),
+        water_jerk_m_s3: v(2, 1),
     };
     let mut g = SeaGradient::default();
     for axis in 0..2 {
-        g.surface[axis] = out[4 + axis];
+        g.surface[axis] = [out[0][4 + axis], out[1][4 + axis], out[2][4 + axis]];
         for (o, w) in g.water[axis].iter_mut().enumerate() {
-            let c = |i: usize| out[6 + 3 * axis + i][o];
-            *w = Vec3::new(c(0), c(1), c(2));
+            *w = v(o, 6 + 3 * axis);
         }
     }
     (k, g)
@@ -183,9 +185,11 @@ impl<S: SeaModel> SeaGrid<S> {
 
     /// The signals at weights `w`, corrected to the track at fraction `s`.
     fn at(&self, w: &Weights, s: f64) -> SeaKinematics {
-        let all = hermite::interpolate_all(w, &self.start.signals, &self.end.signals);
-        let out: [[f64; 3]; SIGNALS] = core::array::from_fn(|s| [all[0][s], all[1][s], all[2][s]]);
-        let (k, g) = unpack(&out);
+        let (k, g) = unpack(&hermite::interpolate_all(
+            w,
+            &self.start.signals,
+            &self.end.signals,
+        ));
         k + g.change(self.track_start_m * (1.0 - 2.0 * s))
     }
 

@@ -82,25 +82,29 @@ pub fn small_sinh_cosh(b: f64) -> (f64, f64) {
     }
 }
 
+/// The odd and even Taylor series `(a (1 + x/3! + x^2/5! + ...), 1 + x/2! +
+/// x^2/4! + ...)` to `a^11` / `a^12`: `(sin a, cos a)` for `x = -a^2`,
+/// `(sinh a, cosh a)` for `x = a^2`.
+#[inline(always)]
+fn taylor(a: f64, x: f64) -> (f64, f64) {
+    let s = a * (1.0 + x * (S[0] + x * (S[1] + x * (S[2] + x * (S[3] + x * S[4])))));
+    let c = 1.0 + x * (C[0] + x * (C[1] + x * (C[2] + x * (C[3] + x * (C[4] + x * C[5])))));
+    (s, c)
+}
+
 /// The Taylor series of [`small_sin_cos`] without its range test: for
 /// loops whose caller has bounded every angle by [`SMALL_ANGLE`] (no
 /// branch per element, so the loop vectorises).
 #[inline(always)]
 fn taylor_sin_cos(a: f64) -> (f64, f64) {
-    let x = -a * a;
-    let s = a * (1.0 + x * (S[0] + x * (S[1] + x * (S[2] + x * (S[3] + x * S[4])))));
-    let c = 1.0 + x * (C[0] + x * (C[1] + x * (C[2] + x * (C[3] + x * (C[4] + x * C[5])))));
-    (s, c)
+    taylor(a, -a * a)
 }
 
 /// The Taylor series of [`small_sinh_cosh`] without its range test (as
 /// [`taylor_sin_cos`]).
 #[inline(always)]
 fn taylor_sinh_cosh(b: f64) -> (f64, f64) {
-    let x = b * b;
-    let s = b * (1.0 + x * (S[0] + x * (S[1] + x * (S[2] + x * (S[3] + x * S[4])))));
-    let c = 1.0 + x * (C[0] + x * (C[1] + x * (C[2] + x * (C[3] + x * (C[4] + x * C[5])))));
-    (s, c)
+    taylor(b, b * b)
 }
 
 /// Components per chunk of the loops (the arrays are padded to a multiple
@@ -350,6 +354,8 @@ impl FollowingAnchor {
                     im: [a * ei, hc * ei, hs * ei, v * er],
                 }
             };
+            // A whole chunk as an array, so that the compiler sees four
+            // lanes and vectorises; the last chunk may be shorter.
             if let Ok(full) = <&mut [WaveRow; CHUNK]>::try_from(&mut *rc) {
                 for (j, r) in full.iter_mut().enumerate() {
                     *r = row(j);

@@ -45,7 +45,7 @@ const LANE_UP: usize = 3;
 /// vector `k (cos dir, sin dir)` (rad/m, NED north and east), and the same
 /// times `w` and times `w^2` (`w` its frequency, rad/s), each product
 /// taken once, as `(k w)` and `(k (w w))`.
-pub type GradientFactors = [[f64; 2]; 3];
+type GradientFactors = [[f64; 2]; 3];
 
 /// One component's coefficients of the fused wave pass, real and
 /// imaginary parts split so the lanes are contiguous.
@@ -82,7 +82,7 @@ impl WaveRow {
     /// (and the same with `k_y`). The value sums are bitwise
     /// [`Self::accumulate`]'s.
     #[inline(always)]
-    pub fn accumulate_with_gradient(
+    fn accumulate_with_gradient(
         &self,
         u: Complex<f64>,
         w_rad_s: f64,
