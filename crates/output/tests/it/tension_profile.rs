@@ -495,64 +495,76 @@ fn without_profile_depths_no_profile_file_is_written() {
 #[test]
 fn bad_profile_depths_name_the_field_the_value_and_the_range() {
     let msg = |sets: &[&str]| load(CALM, sets).unwrap_err().to_string();
-    let e = msg(&["simulation.profile_depths_m=[5.0, -3.0]"]);
-    assert!(
-        e.contains("simulation.profile_depths_m[1] = -3")
-            && e.contains("must be a finite number in (0, 10000]"),
-        "{e}"
-    );
-    let e = msg(&["simulation.profile_depths_m=[0.0]"]);
-    assert!(
-        e.contains("simulation.profile_depths_m[0] = 0") && e.contains("(0, 10000]"),
-        "{e}"
-    );
-    let e = msg(&["simulation.profile_depths_m=[5.0, nan]"]);
-    assert!(
-        e.contains("simulation.profile_depths_m[1]") && e.contains("(0, 10000]"),
-        "{e}"
-    );
-    let e = msg(&["simulation.profile_depths_m=[5.0, inf]"]);
-    assert!(
-        e.contains("simulation.profile_depths_m[1]") && e.contains("(0, 10000]"),
-        "{e}"
-    );
-    let e = msg(&["simulation.profile_depths_m=[20000.0]"]);
-    assert!(
-        e.contains("simulation.profile_depths_m[0] = 20000") && e.contains("(0, 10000]"),
-        "{e}"
-    );
-    let e = msg(&["simulation.profile_depths_m=[15.0, 5.0]"]);
-    assert!(
-        e.contains("simulation.profile_depths_m[1] = 5")
-            && e.contains("deeper than the depth before it (15 m)")
-            && e.contains("depths increase"),
-        "{e}"
-    );
-    let e = msg(&["simulation.profile_depths_m=[15.0, 15.0]"]);
-    assert!(
-        e.contains("simulation.profile_depths_m[1] = 15") && e.contains("depths increase"),
-        "{e}"
-    );
     let many: Vec<String> = (1..=101).map(|d| format!("{d}.0")).collect();
-    let set = format!("simulation.profile_depths_m=[{}]", many.join(", "));
-    let e = msg(&[set.as_str()]);
-    assert!(
-        e.contains("simulation.profile_depths_m") && e.contains("at most 100 depths"),
-        "{e}"
-    );
-    let e = msg(&["simulation.profile_depths_m=\"deep\""]);
-    assert!(e.contains("profile_depths_m"), "{e}");
-    // Below the seabed.
-    let e = msg(&[
-        "sea.depth_m=100",
-        "simulation.profile_depths_m=[50.0, 150.0]",
-    ]);
-    assert!(
-        e.contains("simulation.profile_depths_m[1] = 150")
-            && e.contains("(0, 100]")
-            && e.contains("sea.depth_m"),
-        "{e}"
-    );
+    let too_many = format!("simulation.profile_depths_m=[{}]", many.join(", "));
+    // The `--set`s and what the error must name.
+    let cases: [(&[&str], &[&str]); 11] = [
+        (
+            &["simulation.profile_depths_m=[5.0, -3.0]"],
+            &[
+                "simulation.profile_depths_m[1] = -3",
+                "must be a finite number in (0, 10000]",
+            ],
+        ),
+        (
+            &["simulation.profile_depths_m=[0.0]"],
+            &["simulation.profile_depths_m[0] = 0", "(0, 10000]"],
+        ),
+        (
+            &["simulation.profile_depths_m=[5.0, nan]"],
+            &["simulation.profile_depths_m[1]", "(0, 10000]"],
+        ),
+        (
+            &["simulation.profile_depths_m=[5.0, inf]"],
+            &["simulation.profile_depths_m[1]", "(0, 10000]"],
+        ),
+        (
+            &["simulation.profile_depths_m=[20000.0]"],
+            &["simulation.profile_depths_m[0] = 20000", "(0, 10000]"],
+        ),
+        (
+            &["simulation.profile_depths_m=[15.0, 5.0]"],
+            &[
+                "simulation.profile_depths_m[1] = 5",
+                "deeper than the depth before it (15 m)",
+                "depths increase",
+            ],
+        ),
+        (
+            &["simulation.profile_depths_m=[15.0, 15.0]"],
+            &["simulation.profile_depths_m[1] = 15", "depths increase"],
+        ),
+        (
+            &[too_many.as_str()],
+            &["simulation.profile_depths_m", "at most 100 depths"],
+        ),
+        (
+            &["simulation.profile_depths_m=\"deep\""],
+            &["profile_depths_m"],
+        ),
+        // Below the seabed.
+        (
+            &[
+                "sea.depth_m=100",
+                "simulation.profile_depths_m=[50.0, 150.0]",
+            ],
+            &[
+                "simulation.profile_depths_m[1] = 150",
+                "(0, 100]",
+                "sea.depth_m",
+            ],
+        ),
+        (
+            &["sea.depth_m=100", "simulation.profile_depths_m=[100.5]"],
+            &["simulation.profile_depths_m[0] = 100.5", "(0, 100]"],
+        ),
+    ];
+    for (sets, needles) in cases {
+        let e = msg(sets);
+        for n in needles {
+            assert!(e.contains(n), "{sets:?}: no {n:?} in {e}");
+        }
+    }
     // At the seabed: reachable (a landing), allowed.
     let s = load(
         CALM,
