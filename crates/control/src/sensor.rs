@@ -84,6 +84,12 @@ impl MeasurementChannel {
         })
     }
 
+    /// Whether the channel passes its input through unchanged: no filter,
+    /// no delay, no noise ([`Self::sample`] returns `truth` itself).
+    pub fn is_ideal(&self) -> bool {
+        self.filter.is_none() && self.delay.len() == 1 && self.noise_std == 0.0
+    }
+
     /// Delay in whole steps.
     pub fn delay_steps(&self) -> usize {
         self.delay.len() - 1
@@ -259,6 +265,9 @@ const N_CHANNELS: usize = 20;
 #[derive(Clone, Debug)]
 pub struct SensorSuite {
     ch: Vec<MeasurementChannel>,
+    /// Every channel [`MeasurementChannel::is_ideal`]: the measurements
+    /// are the truth, and no channel need be stepped.
+    ideal: bool,
 }
 
 impl SensorSuite {
@@ -298,11 +307,22 @@ impl SensorSuite {
             .enumerate()
             .map(|(i, c)| MeasurementChannel::new(c, dt_s, cfg.seed, i as u64))
             .collect::<Result<Vec<_>, _>>()?;
-        Ok(Self { ch })
+        let ideal = ch.iter().all(MeasurementChannel::is_ideal);
+        Ok(Self { ch, ideal })
+    }
+
+    /// Whether every channel is ideal (no filter, delay or noise): then
+    /// [`Self::measure`] returns the truth unchanged, bitwise what its
+    /// channels would give, without stepping them.
+    pub fn is_ideal(&self) -> bool {
+        self.ideal
     }
 
     /// The measured values for this step's truth (call once per step).
     pub fn measure(&mut self, t: &Measurements) -> Measurements {
+        if self.ideal {
+            return *t;
+        }
         let truth = [
             t.tip_up_m,
             t.tip_rate_up_m_s,

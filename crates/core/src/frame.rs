@@ -169,6 +169,13 @@ impl<A: Frame, B: Frame> Rotation<A, B> {
     }
 }
 
+impl<A: Frame, B: Frame> Default for Rotation<A, B> {
+    /// The identity.
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
 impl Rotation<Body, Ned> {
     /// `R = Rz(psi) Ry(theta) Rx(phi)`: BODY -> NED from the zyx Euler angles
     /// roll `phi_rad`, pitch `theta_rad`, yaw `psi_rad` (Fossen eq. 2.18,

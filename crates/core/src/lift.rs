@@ -73,15 +73,35 @@ pub struct DriveOutput {
     pub flags: DriveFlags,
 }
 
-/// Swing of the wire from the vertical (crate wire-winch's `payload` module), rad.
+/// Swing of the wire from the vertical (crate wire-winch's `payload`
+/// module): the payload's offset from the tip resolved along a reference
+/// heading, and its angles from the vertical, computed when asked for
+/// (each an `atan2`).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SwingAngles {
+    /// Payload less tip along the reference heading, m.
+    pub inline_m: f64,
+    /// Payload less tip to the right of the heading, m.
+    pub cross_m: f64,
+    /// Payload less tip, down, m (> 0 with the payload below the tip).
+    pub down_m: f64,
+}
+
+impl SwingAngles {
     /// In-line swing (along the reference heading), rad.
-    pub inline_rad: f64,
+    pub fn inline_rad(&self) -> f64 {
+        self.inline_m.atan2(self.down_m)
+    }
+
     /// Cross swing (to the right of the heading), rad.
-    pub cross_rad: f64,
+    pub fn cross_rad(&self) -> f64 {
+        self.cross_m.atan2(self.down_m)
+    }
+
     /// Total angle from the vertical, rad (>= 0).
-    pub total_rad: f64,
+    pub fn total_rad(&self) -> f64 {
+        self.inline_m.hypot(self.cross_m).atan2(self.down_m)
+    }
 }
 
 /// Everything outside the wire-winch-payload system at one instant.
@@ -158,8 +178,8 @@ pub struct LiftOutputs {
     pub hanging_length_m: f64,
     /// Payload NED acceleration, m/s^2.
     pub payload_accel_m_s2: Vec3<Ned>,
-    /// Swing angles in NED (heading 0: inline = north, cross = east); use
-    /// crate wire-winch's `swing_angles` with the vessel's yaw for vessel axes.
+    /// Swing in NED (heading 0: inline = north, cross = east); use crate
+    /// wire-winch's `swing_angles` with the vessel's yaw for vessel axes.
     pub swing: SwingAngles,
     /// The drive's force, torque, power and saturation flags.
     pub drive: DriveOutput,

@@ -1,7 +1,7 @@
 //! The motion of a point: position, velocity and acceleration in one
 //! frame, and the crane's seam ([`CraneModel`]).
 
-use crate::frame::{Body, Frame, Ned, Vec3};
+use crate::frame::{Body, Frame, Ned, Rotation, Vec3};
 use crate::vessel::VesselState;
 
 /// Position, velocity and acceleration of a point, components in frame
@@ -44,4 +44,18 @@ pub trait CraneModel {
     /// of the run) for the vessel in state `vessel`, the tip displaced from
     /// its nominal position by `offset`.
     fn tip_motion(&self, t_s: f64, vessel: &VesselState, offset: &TipOffset) -> PointMotion<Ned>;
+
+    /// As [`Self::tip_motion`], given the vessel's BODY -> NED rotation
+    /// `body_to_ned` (`vessel.body_to_ned()`, which the engine computes
+    /// once per step for all its users). Default: [`Self::tip_motion`].
+    fn tip_motion_rotated(
+        &self,
+        t_s: f64,
+        vessel: &VesselState,
+        body_to_ned: &Rotation<Body, Ned>,
+        offset: &TipOffset,
+    ) -> PointMotion<Ned> {
+        let _ = body_to_ned;
+        self.tip_motion(t_s, vessel, offset)
+    }
 }

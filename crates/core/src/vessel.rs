@@ -72,12 +72,22 @@ impl VesselState {
     /// The full state from `eta = [x, y, z, phi, theta, psi]` (NED m, rad)
     /// and its first and second time derivatives (module documentation).
     pub fn from_eta(eta: &[f64; 6], eta_dot: &[f64; 6], eta_ddot: &[f64; 6]) -> Self {
+        Self::from_eta_rotated(eta, eta_dot, eta_ddot).0
+    }
+
+    /// As [`Self::from_eta`], with the state's [`Self::body_to_ned`] (the
+    /// rotation it computes on the way).
+    pub fn from_eta_rotated(
+        eta: &[f64; 6],
+        eta_dot: &[f64; 6],
+        eta_ddot: &[f64; 6],
+    ) -> (Self, Rotation<Body, Ned>) {
         let (phi, theta, psi) = (eta[3], eta[4], eta[5]);
         let (dphi, dtheta) = (eta_dot[3], eta_dot[4]);
         let (sphi, cphi) = phi.sin_cos();
         let (sth, cth) = theta.sin_cos();
-        let r = Rotation::<Body, Ned>::from_euler_zyx(phi, theta, psi).m;
-        let rt = r.transpose();
+        let rotation = Rotation::<Body, Ned>::from_euler_zyx(phi, theta, psi);
+        let rt = rotation.m.transpose();
         #[rustfmt::skip]
         let t_inv = Matrix3::new(
             1.0, 0.0, -sth,
@@ -99,7 +109,7 @@ impl VesselState {
         let w = t_inv * th_dot;
         let v_dot = rt * p_ddot - w.cross(&v);
         let w_dot = t_inv * th_ddot + t_inv_dot * th_dot;
-        Self {
+        let state = Self {
             position_m: Vec3::new(eta[0], eta[1], eta[2]),
             euler_rad: [phi, theta, psi],
             position_rate_m_s: Vec3::from_vector(p_dot),
@@ -110,7 +120,8 @@ impl VesselState {
             angular_velocity_rad_s: Vec3::from_vector(w),
             linear_accel_m_s2: Vec3::from_vector(v_dot),
             angular_accel_rad_s2: Vec3::from_vector(w_dot),
-        }
+        };
+        (state, rotation)
     }
 
     /// `[eta, eta_dot, eta_ddot]` (NED m and rad, their rates and

@@ -43,9 +43,7 @@ pub type TipMotionNed = PointMotion<Ned>;
 /// and the tip's BODY motion (corrected thesis eq. 3.8, 3.10, 3.13).
 /// No allocation, no trigonometry beyond the rotation matrix.
 pub fn tip_motion_ned(vessel: &VesselState, tip: &TipBodyMotion) -> TipMotionNed {
-    let [phi, theta, psi] = vessel.euler_rad;
-    let rot = Rotation::from_euler_zyx(phi, theta, psi);
-    tip_motion_ned_with_rotation(vessel, &rot, tip)
+    tip_motion_ned_with_rotation(vessel, &vessel.body_to_ned(), tip)
 }
 
 /// As [`tip_motion_ned`] with the rotation already computed (the runner
@@ -82,13 +80,23 @@ pub struct HeldCrane {
 impl liftsim_core::motion::CraneModel for HeldCrane {
     fn tip_motion(
         &self,
+        t_s: f64,
+        vessel: &VesselState,
+        offset: &liftsim_core::motion::TipOffset,
+    ) -> TipMotionNed {
+        self.tip_motion_rotated(t_s, vessel, &vessel.body_to_ned(), offset)
+    }
+
+    fn tip_motion_rotated(
+        &self,
         _t_s: f64,
         vessel: &VesselState,
+        body_to_ned: &Rotation<Body, Ned>,
         offset: &liftsim_core::motion::TipOffset,
     ) -> TipMotionNed {
         let mut body = self.tip;
         body.position_m += offset.position_m;
         body.velocity_m_s += offset.velocity_m_s;
-        tip_motion_ned(vessel, &body)
+        tip_motion_ned_with_rotation(vessel, body_to_ned, &body)
     }
 }

@@ -50,7 +50,7 @@ use crate::error::Error;
 use crate::lift::LiftSystem;
 use crate::line::modes::periods;
 use crate::line::{LineModes, ModeInput};
-use crate::payload::swing_angles;
+use crate::payload::swing_in_ned;
 
 /// Number of states of [`CompensatedState`].
 pub const COMPENSATED_STATES: usize = 16;
@@ -527,7 +527,7 @@ impl LiftModel for CompensatedLift {
 
     fn outputs(&self, x: &CompensatedState, input: &LiftInput) -> LiftOutputs {
         let mut out = self.evaluate(x, input).out;
-        out.swing = swing_angles(input.tip_position_m, Vec3::new(x[0], x[1], x[2]), 0.0);
+        out.swing = swing_in_ned(input.tip_position_m, Vec3::new(x[0], x[1], x[2]));
         out
     }
 

@@ -53,7 +53,7 @@ pub use lift::{
     LiftStateParts, LiftSystem, LinearModes,
 };
 pub use line::{LineLift, LineModes, LineSpec, LineState, ModeInput};
-pub use payload::{PayloadSpec, SwingAngles, swing_angles};
+pub use payload::{PayloadSpec, SwingAngles, swing_angles, swing_in_ned};
 pub use slack::{SlackMonitor, SnapEvent};
 pub use winch::{
     DriveFlags, DriveLimits, DriveOutput, DrumSpec, SaturationCounters, SpeedLoop, Winch,

@@ -49,7 +49,7 @@ use nalgebra::{SVector, Vector3};
 pub use liftsim_core::lift::{LiftInput, LiftOutputs};
 
 use crate::error::Error;
-use crate::payload::{PayloadSpec, SwingAngles, swing_angles};
+use crate::payload::{PayloadSpec, SwingAngles, swing_in_ned};
 use crate::winch::{Winch, WinchSpec};
 use crate::wire::{Wire, WireSpec};
 
@@ -290,7 +290,7 @@ impl LiftSystem {
     /// consistent with [`Self::derivative`].
     pub fn outputs(&self, x: &LiftState, input: &LiftInput) -> LiftOutputs {
         let mut out = self.evaluate(x, input).1;
-        out.swing = swing_angles(input.tip_position_m, Vec3::new(x[0], x[1], x[2]), 0.0);
+        out.swing = swing_in_ned(input.tip_position_m, Vec3::new(x[0], x[1], x[2]));
         out
     }
 

@@ -45,17 +45,26 @@ impl PayloadSpec {
     }
 }
 
-/// Swing angles of the wire from `tip_m` to `payload_m` (both NED, m)
-/// relative to heading `heading_rad`.
+/// Swing of the wire from `tip_m` to `payload_m` (both NED, m) relative
+/// to heading `heading_rad`.
 pub fn swing_angles(tip_m: Vec3<Ned>, payload_m: Vec3<Ned>, heading_rad: f64) -> SwingAngles {
     let d = payload_m - tip_m;
     let (s, c) = heading_rad.sin_cos();
-    let d_in = d.x() * c + d.y() * s;
-    let d_cross = -d.x() * s + d.y() * c;
     SwingAngles {
-        inline_rad: d_in.atan2(d.z()),
-        cross_rad: d_cross.atan2(d.z()),
-        total_rad: d_in.hypot(d_cross).atan2(d.z()),
+        inline_m: d.x() * c + d.y() * s,
+        cross_m: -d.x() * s + d.y() * c,
+        down_m: d.z(),
+    }
+}
+
+/// [`swing_angles`] in NED (heading 0: in-line is north, cross is east),
+/// without the heading's rotation.
+pub fn swing_in_ned(tip_m: Vec3<Ned>, payload_m: Vec3<Ned>) -> SwingAngles {
+    let d = payload_m - tip_m;
+    SwingAngles {
+        inline_m: d.x(),
+        cross_m: d.y(),
+        down_m: d.z(),
     }
 }
 
@@ -69,14 +78,20 @@ mod tests {
         // 10 m below, 1 m north, 2 m east.
         let p = Vec3::<Ned>::new(2.0, 4.0, -15.0);
         let s = swing_angles(tip, p, 0.0);
-        assert!((s.inline_rad - 0.1_f64.atan()).abs() < 1e-15);
-        assert!((s.cross_rad - 0.2_f64.atan()).abs() < 1e-15);
-        assert!((s.total_rad - 5.0_f64.sqrt().atan2(10.0)).abs() < 1e-15);
+        assert!((s.inline_rad() - 0.1_f64.atan()).abs() < 1e-15);
+        assert!((s.cross_rad() - 0.2_f64.atan()).abs() < 1e-15);
+        assert!((s.total_rad() - 5.0_f64.sqrt().atan2(10.0)).abs() < 1e-15);
+        // The NED swing is the heading-0 one, the same angles to the bit.
+        let n = swing_in_ned(tip, p);
+        assert_eq!(n.inline_rad().to_bits(), s.inline_rad().to_bits());
+        assert_eq!(n.cross_rad().to_bits(), s.cross_rad().to_bits());
+        assert_eq!(n.total_rad().to_bits(), s.total_rad().to_bits());
         // Heading east (psi = 90 deg): east offset is in-line, north offset
         // is to the left (negative cross).
         let s = swing_angles(tip, p, core::f64::consts::FRAC_PI_2);
-        assert!((s.inline_rad - 0.2_f64.atan()).abs() < 1e-12);
-        assert!((s.cross_rad + 0.1_f64.atan()).abs() < 1e-12);
+        assert!((s.inline_rad() - 0.2_f64.atan()).abs() < 1e-12);
+        assert!((s.cross_rad() + 0.1_f64.atan()).abs() < 1e-12);
+        assert!((s.total_rad() - 5.0_f64.sqrt().atan2(10.0)).abs() < 1e-15);
         assert!(PayloadSpec { mass_kg: 0.0 }.validate().is_err());
     }
 }

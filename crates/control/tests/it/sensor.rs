@@ -38,6 +38,50 @@ fn ideal_suite_returns_the_truth_exactly() {
         };
         assert_eq!(s.measure(&t), t);
     }
+    assert!(s.is_ideal());
+}
+
+#[test]
+fn an_ideal_channel_passes_its_input_bitwise_so_the_suite_may_skip_it() {
+    // The suite skips its channels when all are ideal; this is what a
+    // stepped ideal channel gives, bit for bit.
+    let mut ch = MeasurementChannel::new(&ChannelConfig::default(), DT, 7, 3).unwrap();
+    assert!(ch.is_ideal());
+    for x in [0.1, -0.0, 1e-310, -3.7e12, f64::INFINITY] {
+        assert_eq!(ch.sample(x).to_bits(), x.to_bits());
+    }
+    // Any delay, noise or filter makes a channel, and its suite, not ideal.
+    for cfg in [
+        ChannelConfig {
+            delay_s: DT,
+            ..Default::default()
+        },
+        ChannelConfig {
+            noise_std: 1e-3,
+            ..Default::default()
+        },
+        ChannelConfig {
+            highpass_rad_s: Some(0.05),
+            ..Default::default()
+        },
+    ] {
+        assert!(!MeasurementChannel::new(&cfg, DT, 0, 0).unwrap().is_ideal());
+        let suite = SensorSuiteConfig {
+            load_cell: cfg,
+            ..Default::default()
+        };
+        assert!(!SensorSuite::new(&suite, DT).unwrap().is_ideal());
+    }
+    // A delay below half a step rounds to none: still ideal.
+    let short = ChannelConfig {
+        delay_s: 0.4 * DT,
+        ..Default::default()
+    };
+    assert!(
+        MeasurementChannel::new(&short, DT, 0, 0)
+            .unwrap()
+            .is_ideal()
+    );
 }
 
 #[test]

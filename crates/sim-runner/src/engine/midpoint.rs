@@ -35,7 +35,8 @@
 use crane_kinematics::TipMotionNed;
 use liftsim_core::vessel::VesselState;
 use liftsim_core::wave::{SeaKinematics, SurfaceKinematics};
-use liftsim_core::{Ned, Vec3};
+use liftsim_core::{Ned, Rotation, Vec3};
+use nalgebra::Matrix3;
 
 use super::prescribed::Instant;
 
@@ -93,6 +94,7 @@ pub fn midpoint(a: &Instant, b: &Instant, h_s: f64, sea: SeaKinematics) -> Insta
     Instant {
         t_s: a.t_s + 0.5 * h_s,
         vessel: VesselState::nan(),
+        vessel_body_to_ned: Rotation::from_matrix_unchecked(Matrix3::from_element(f64::NAN)),
         tip: point_midpoint(&a.tip, &b.tip, h_s),
         surface: SurfaceKinematics {
             accel_up_m_s2: f64::NAN,

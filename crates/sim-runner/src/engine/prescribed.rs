@@ -15,13 +15,13 @@
 //! w_i t}}` with fixed coefficients, so an evaluation costs O(N)
 //! multiply-adds and no trigonometric call.
 
-use crane_kinematics::{TipMotionNed, tip_motion_ned};
+use crane_kinematics::{TipMotionNed, tip_motion_ned_with_rotation};
 use liftsim_core::motion::{CraneModel, PointMotion, TipOffset};
 #[cfg(doc)]
 use liftsim_core::phasor::PhasorClock;
 use liftsim_core::vessel::VesselState;
 use liftsim_core::wave::{ParticleKinematics, SeaKinematics, SeaModel, SurfaceKinematics};
-use liftsim_core::{Ned, Vec3};
+use liftsim_core::{Body, Ned, Rotation, Vec3};
 
 use super::sea_grid::SeaGrid;
 use super::setup::{DeckTarget, Models};
@@ -36,6 +36,8 @@ pub struct Instant {
     pub t_s: f64,
     /// The crane vessel's state.
     pub vessel: VesselState,
+    /// Its BODY -> NED rotation (`vessel.body_to_ned()`, computed once).
+    pub vessel_body_to_ned: Rotation<Body, Ned>,
     /// Crane-tip motion in NED (with the controller's tip offsets).
     pub tip: TipMotionNed,
     /// Sea surface at the payload's probe (elevation up).
@@ -73,8 +75,9 @@ pub struct Prescribed<M: Models> {
 }
 
 impl<M: Models> Prescribed<M> {
-    /// At `t = 0`, advancing `step_s` per [`Self::advance`], the vessels
-    /// and the sea on a grid of at most `grid_step_s`, the sea's probe at
+    /// At `t = 0`, advancing `step_s` per [`Self::advance`], the sea on a
+    /// grid of at most `grid_step_s` and the vessels on one of at most
+    /// [`vessel_grid::VESSEL_GRID_FACTOR`] times that, the sea's probe at
     /// `probe_m` until the first [`Self::reanchor`].
     pub fn new(
         sea: M::Sea,
@@ -88,9 +91,14 @@ impl<M: Models> Prescribed<M> {
         let omega = sea.clock_omega_rad_s();
         let omega_max = omega.iter().copied().fold(0.0, f64::max);
         let k = vessel_grid::substeps(step_s, omega_max, grid_step_s);
-        let vessel_grid = VesselGrid::new(&vessel, &omega, step_s, k)?;
+        let k_vessel = vessel_grid::substeps(
+            step_s,
+            omega_max,
+            vessel_grid::VESSEL_GRID_FACTOR * grid_step_s,
+        );
+        let vessel_grid = VesselGrid::new(&vessel, &omega, step_s, k_vessel)?;
         let deck_grid = match &deck {
-            Some(d) => Some(VesselGrid::new(&d.vessel, &omega, step_s, k)?),
+            Some(d) => Some(VesselGrid::new(&d.vessel, &omega, step_s, k_vessel)?),
             None => None,
         };
         let sea_grid = SeaGrid::new(&sea, step_s, k, probe_m)?;
@@ -122,7 +130,7 @@ impl<M: Models> Prescribed<M> {
         self.deck.as_ref()
     }
 
-    /// Steps of the coarse grid's interval.
+    /// Steps of the sea's coarse interval.
     pub fn grid_substeps(&self) -> u32 {
         self.sea_grid.substeps()
     }
@@ -185,11 +193,6 @@ impl<M: Models> Prescribed<M> {
         self.sea_grid.elevation_at_origin_up_m()
     }
 
-    /// The vessel state at the clock's time.
-    pub fn vessel_state(&self) -> VesselState {
-        self.vessel_grid.state()
-    }
-
     /// The controller's `offset`, held at constant velocity, evaluated
     /// `since_step_s` after the start of the step (what [`Self::tip`]
     /// displaces the tip by).
@@ -200,31 +203,37 @@ impl<M: Models> Prescribed<M> {
         }
     }
 
-    /// The crane tip in NED for vessel state `vessel` with the controller's
-    /// `offset` evaluated `since_step_s` after the start of the step.
-    pub fn tip(&self, vessel: &VesselState, offset: &TipOffset, since_step_s: f64) -> TipMotionNed {
+    /// The crane tip in NED for the vessel of instant `now` with the
+    /// controller's `offset` evaluated `since_step_s` after the start of
+    /// the step.
+    pub fn tip(&self, now: &Instant, offset: &TipOffset, since_step_s: f64) -> TipMotionNed {
         let at = Self::offset_at(offset, since_step_s);
-        self.crane.tip_motion(self.time_s(), vessel, &at)
+        self.crane
+            .tip_motion_rotated(self.time_s(), &now.vessel, &now.vessel_body_to_ned, &at)
     }
 
     /// Everything at the current step, with the tip offset as in [`Self::tip`].
     pub fn instant(&self, offset: &TipOffset, since_step_s: f64) -> Instant {
-        let vessel = self.vessel_state();
-        let tip = self.tip(&vessel, offset, since_step_s);
+        let (vessel, vessel_body_to_ned) = self.vessel_grid.state_rotated();
         let deck = match (&self.deck, &self.deck_grid) {
-            (Some(d), Some(g)) => Some(tip_motion_ned(
-                &g.state(),
-                &PointMotion::fixed(d.point_body_m),
-            )),
+            (Some(d), Some(g)) => {
+                let (state, rotation) = g.state_rotated();
+                Some(tip_motion_ned_with_rotation(
+                    &state,
+                    &rotation,
+                    &PointMotion::fixed(d.point_body_m),
+                ))
+            }
             _ => None,
         };
         let mut instant = Instant {
             t_s: self.time_s(),
             vessel,
-            tip,
+            vessel_body_to_ned,
             deck,
             ..Instant::default()
         };
+        instant.tip = self.tip(&instant, offset, since_step_s);
         instant.set_sea(self.sea_grid.kinematics());
         instant
     }

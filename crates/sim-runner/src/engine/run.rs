@@ -215,7 +215,7 @@ impl<M: Models> Engine<M> {
         let mg = self.lift.mass_kg() * self.lift.gravity_m_s2();
         let [sx, sy] = self.initial_swing_rad;
         let swing_body = Vec3::<Body>::new(mg * sx.tan(), mg * sy.tan(), 0.0);
-        let swing: Vec3<Ned> = now.vessel.body_to_ned().apply(swing_body);
+        let swing: Vec3<Ned> = now.vessel_body_to_ned.apply(swing_body);
         let mut x = self
             .lift
             .equilibrium_state(now.tip.position_m, payout_m, swing)?;
@@ -286,7 +286,7 @@ impl<M: Models> Engine<M> {
         let [payout_m, payout_rate_m_s] = self.lift.payout(x);
         let zeta = now.surface.elevation_up_m;
         // Wire angles in BODY axes (payload relative to the tip).
-        let r = now.vessel.body_to_ned().inverse();
+        let r = now.vessel_body_to_ned.inverse();
         let d: Vec3<Body> = r.apply(p - tip.position_m);
         let dv: Vec3<Body> = r.apply(v - tip.velocity_m_s);
         let (ax, ay) = (d.x().atan2(d.z()), d.y().atan2(d.z()));
@@ -360,7 +360,7 @@ impl<M: Models> Engine<M> {
             hydro_force_up_n: hydro_up,
             winch_payout_m: payout_m - self.payout0_m,
             winch_speed_m_s: payout_rate_m_s,
-            swing_angle_rad: out.swing.total_rad,
+            swing_angle_rad: out.swing.total_rad(),
             tip_vz_up_m_s: -now.tip.velocity_m_s.z(),
             payload_vz_up_m_s: -self.lift.payload_velocity_m_s(x).z(),
             winch_accel_m_s2: out.drive.payout_accel_m_s2,
@@ -473,7 +473,7 @@ impl<M: Models> Engine<M> {
                     position_m: Vec3::new(offset.position_m.x(), offset.position_m.y(), 0.0),
                     velocity_m_s: Vec3::new(offset.velocity_m_s.x(), offset.velocity_m_s.y(), 0.0),
                 };
-                let nominal = self.prescribed.tip(&cur.vessel, &horizontal, dt);
+                let nominal = self.prescribed.tip(&cur, &horizontal, dt);
                 truth.tip_up_m = -nominal.position_m.z();
                 truth.tip_rate_up_m_s = -nominal.velocity_m_s.z();
                 truth.tip_accel_up_m_s2 = -nominal.accel_m_s2.z();
@@ -529,7 +529,7 @@ impl<M: Models> Engine<M> {
             // The controller's offset moves the tip (unchanged when it is
             // the one `cur` was evaluated with).
             if Prescribed::<M>::offset_at(&offset, 0.0) != cur_offset {
-                cur.tip = self.prescribed.tip(&cur.vessel, &offset, 0.0);
+                cur.tip = self.prescribed.tip(&cur, &offset, 0.0);
             }
             if n == 0 {
                 // Start in the state the controller asks for: the payload
@@ -665,7 +665,7 @@ fn wheel_input(
     wheel: &control::running_wheel::RailWheel,
     gravity_m_s2: f64,
 ) -> control::running_wheel::RailWheelInput {
-    let to_body = now.vessel.body_to_ned().inverse();
+    let to_body = now.vessel_body_to_ned.inverse();
     let wire: Vec3<Body> = to_body.apply(payload_m - now.tip.position_m);
     let n = wire.norm();
     let specific: Vec3<Body> =

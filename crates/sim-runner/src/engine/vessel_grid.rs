@@ -11,16 +11,21 @@
 //! ([`super::hermite`]); `nu` and `nu_dot` follow exactly from the
 //! interpolated `eta` ([`VesselState::from_eta`]).
 //!
-//! `K` is the largest whole number of steps in the engine's grid step
-//! (`EngineSetup::grid_step_s`, default [`MAX_GRID_STEP_S`]) and in
-//! [`MAX_OMEGA_GRID_STEP`]` / omega_max`, so that the value's error bound
-//! `(omega_max H)^6 / 46080` is below 1e-7 of the fastest harmonic's own
-//! amplitude (a far smaller part of the motion), the rate's and the
-//! acceleration's correspondingly. On the grid's own instants the state is
-//! the vessel's, unchanged.
+//! `K` is the largest whole number of steps in [`VESSEL_GRID_FACTOR`]
+//! times the engine's grid step (`EngineSetup::grid_step_s`, default
+//! [`MAX_GRID_STEP_S`]) and in [`MAX_OMEGA_GRID_STEP`]` / omega_max`, so
+//! that the value's error bound `(omega_max H)^6 / 46080` is below 1e-7 of
+//! the fastest harmonic's own amplitude (a far smaller part of the
+//! motion), the rate's and the acceleration's correspondingly. The
+//! vessels' grid is longer than the sea's ([`super::sea_grid`]) because
+//! the vessels' interpolation is in time only: the sea's grid step is set
+//! by its correction in space along the payload's track, whose error is
+//! second order in the payload's motion over an interval. On the grid's
+//! own instants the state is the vessel's, unchanged.
 
 use liftsim_core::phasor::PhasorClock;
 use liftsim_core::vessel::{VesselMotion, VesselState};
+use liftsim_core::{Body, Ned, Rotation};
 
 use super::hermite::{self, Weights};
 use crate::Error;
@@ -31,6 +36,10 @@ pub const MAX_GRID_STEP_S: f64 = 0.05;
 
 /// Largest `omega_max H` of the coarse step, rad.
 pub const MAX_OMEGA_GRID_STEP: f64 = 0.3;
+
+/// The vessels' longest coarse step over the engine's grid step (the
+/// sea's): 2 (module documentation).
+pub const VESSEL_GRID_FACTOR: f64 = 2.0;
 
 /// Steps per coarse interval for step `dt_s`, the fastest harmonic
 /// `omega_max_rad_s` and the longest coarse step `max_step_s` (at least 1).
@@ -53,6 +62,9 @@ pub struct VesselGrid {
     j: u32,
     start: VesselState,
     end: VesselState,
+    /// `start`'s and `end`'s BODY -> NED rotations.
+    start_rotation: Rotation<Body, Ned>,
+    end_rotation: Rotation<Body, Ned>,
     start_eta: [[f64; 6]; 3],
     end_eta: [[f64; 6]; 3],
     /// Weights at `j / K`, `j = 0 .. K`.
@@ -84,8 +96,10 @@ impl VesselGrid {
             substeps: k,
             j: 0,
             start_eta: start.eta(),
+            start_rotation: start.body_to_ned(),
             start,
             end_eta: end.eta(),
+            end_rotation: end.body_to_ned(),
             end,
             weights,
         })
@@ -98,12 +112,18 @@ impl VesselGrid {
 
     /// The state at the current step.
     pub fn state(&self) -> VesselState {
+        self.state_rotated().0
+    }
+
+    /// The state at the current step and its BODY -> NED rotation
+    /// ([`VesselState::body_to_ned`]).
+    pub fn state_rotated(&self) -> (VesselState, Rotation<Body, Ned>) {
         if self.j == 0 {
-            return self.start;
+            return (self.start, self.start_rotation);
         }
         let w = &self.weights[self.j as usize];
         let eta = hermite::interpolate_all(w, &self.start_eta, &self.end_eta);
-        VesselState::from_eta(&eta[0], &eta[1], &eta[2])
+        VesselState::from_eta_rotated(&eta[0], &eta[1], &eta[2])
     }
 
     /// One step forward; at the end of the coarse interval the vessel is
@@ -114,9 +134,11 @@ impl VesselGrid {
             self.j = 0;
             self.start = self.end;
             self.start_eta = self.end_eta;
+            self.start_rotation = self.end_rotation;
             self.clock.advance();
             self.end = vessel.state_on(&self.clock);
             self.end_eta = self.end.eta();
+            self.end_rotation = self.end.body_to_ned();
         }
     }
 }
@@ -161,22 +183,19 @@ mod tests {
         }
     }
 
-    /// On every step of 300 s the interpolated state is within the bound
-    /// of the exact one: positions and angles to 1e-9 of their amplitude,
-    /// BODY velocities to 1e-7, accelerations to 1e-5; on the grid's own
-    /// instants it is the exact state.
-    #[test]
-    fn interpolated_states_match_the_exact_ones() {
+    /// The worst position, BODY velocity and BODY acceleration errors of
+    /// the interpolated state over 300 s at step `dt` and `k` substeps,
+    /// on 12 harmonics up to 3.05 rad/s; on the grid's own instants the
+    /// state is the exact one.
+    fn worst_errors(dt: f64, k: u32) -> [f64; 3] {
         let omega: Vec<f64> = (0..12).map(|i| 0.3 + 0.25 * f64::from(i)).collect();
         let v = Harmonic {
             omega_rad_s: omega.clone(),
         };
-        let dt = 0.005;
-        let k = substeps(dt, 3.05, MAX_GRID_STEP_S);
-        assert_eq!(k, 10, "0.05 s over 0.005 s, omega H = 0.15 < 0.3");
         let mut grid = VesselGrid::new(&v, &omega, dt, k).unwrap();
         let mut worst = [0.0_f64; 3];
-        for n in 0..60_000_u32 {
+        let steps = (300.0 / dt).round() as u32;
+        for n in 0..steps {
             let t = f64::from(n) * dt;
             let (got, want) = (grid.state(), v.state_at(t));
             if n % k == 0 {
@@ -190,9 +209,30 @@ mod tests {
             worst[2] = worst[2].max(eb(got.linear_accel_m_s2, want.linear_accel_m_s2));
             grid.advance(&v);
         }
+        worst
+    }
+
+    /// On every step the interpolated state is within the bound of the
+    /// exact one: at the sea's grid step (0.05 s) positions to 1e-9 m,
+    /// BODY velocities to 1e-7 m/s, accelerations to 1e-5 m/s^2; at the
+    /// vessels' (0.095 s, 0.3 rad of the fastest harmonic) the errors grow
+    /// as `(omega H)^6`, `^5` and `^4` (47, 25 and 13 times), within 1e-8 m,
+    /// 1e-6 m/s and 5e-5 m/s^2.
+    #[test]
+    fn interpolated_states_match_the_exact_ones() {
+        let dt = 0.005;
+        let k = substeps(dt, 3.05, MAX_GRID_STEP_S);
+        assert_eq!(k, 10, "0.05 s over 0.005 s, omega H = 0.15 < 0.3");
+        let worst = worst_errors(dt, k);
         assert!(worst[0] < 1e-9, "position {:e} m", worst[0]);
         assert!(worst[1] < 1e-7, "velocity {:e} m/s", worst[1]);
         assert!(worst[2] < 1e-5, "acceleration {:e} m/s^2", worst[2]);
+        let k = substeps(dt, 3.05, VESSEL_GRID_FACTOR * MAX_GRID_STEP_S);
+        assert_eq!(k, 19, "0.3 rad / 3.05 rad/s over 0.005 s");
+        let worst = worst_errors(dt, k);
+        assert!(worst[0] < 1e-8, "position {:e} m", worst[0]);
+        assert!(worst[1] < 1e-6, "velocity {:e} m/s", worst[1]);
+        assert!(worst[2] < 5e-5, "acceleration {:e} m/s^2", worst[2]);
     }
 
     #[test]

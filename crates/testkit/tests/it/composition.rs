@@ -55,7 +55,7 @@ fn roll_drives_cross_swing_as_linear_forced_pendulum() {
         let t1 = t + dt;
         worst = worst.max((x[1] - 20.0 - y_amp * (w * t1).sin()).abs());
         let out = sys.outputs(&x, &input(t1, &x));
-        worst_swing = worst_swing.max(out.swing.cross_rad.abs());
+        worst_swing = worst_swing.max(out.swing.cross_rad().abs());
     }
     println!(
         "roll-forced swing: payload amplitude {y_amp:.4} m (tip {x_amp:.3} m), max deviation {worst:.2e} m, max cross swing {worst_swing:.4} rad"

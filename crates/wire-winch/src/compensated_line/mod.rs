@@ -522,8 +522,7 @@ impl LiftModel for CompensatedLine {
 
     fn outputs(&self, x: &CompensatedLineState, input: &LiftInput) -> LiftOutputs {
         let mut out = self.evaluate(x, input, None, None);
-        out.swing =
-            crate::payload::swing_angles(input.tip_position_m, self.payload_position_m(x), 0.0);
+        out.swing = crate::payload::swing_in_ned(input.tip_position_m, self.payload_position_m(x));
         out
     }
 

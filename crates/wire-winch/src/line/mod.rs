@@ -302,8 +302,7 @@ impl LiftModel for LineLift {
 
     fn outputs(&self, x: &LineState, input: &LiftInput) -> LiftOutputs {
         let mut out = dynamics::evaluate(self, x, input, None, None);
-        out.swing =
-            crate::payload::swing_angles(input.tip_position_m, self.payload_position_m(x), 0.0);
+        out.swing = crate::payload::swing_in_ned(input.tip_position_m, self.payload_position_m(x));
         out
     }
 
