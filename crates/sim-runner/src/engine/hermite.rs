@@ -74,8 +74,10 @@ pub fn interpolate(w: &Weights, f0: [f64; 3], f1: [f64; 3]) -> [f64; 3] {
 /// order-major at both ends (`f[order][signal]`), with weights `w`: each
 /// output the weights' dot product with the start's and end's value, rate
 /// and acceleration, in that order, in loops over the signals that
-/// vectorise ([`interpolate`] is the one-signal case).
-#[inline]
+/// vectorise ([`interpolate`] is the one-signal case). Always inlined, so
+/// that a caller's [`liftsim_core::simd::widest`] compiles it for the
+/// CPU's widest SIMD set (the same bits on each).
+#[inline(always)]
 pub fn interpolate_all<const N: usize>(
     w: &Weights,
     f0: &[[f64; N]; 3],

@@ -185,10 +185,9 @@ impl<S: SeaModel> SeaGrid<S> {
 
     /// The signals at weights `w`, corrected to the track at fraction `s`.
     fn at(&self, w: &Weights, s: f64) -> SeaKinematics {
-        let (k, g) = unpack(&hermite::interpolate_all(
-            w,
-            &self.start.signals,
-            &self.end.signals,
+        let (k, g) = unpack(&liftsim_core::simd::widest(
+            #[inline(always)]
+            || hermite::interpolate_all(w, &self.start.signals, &self.end.signals),
         ));
         k + g.change(self.track_start_m * (1.0 - 2.0 * s))
     }

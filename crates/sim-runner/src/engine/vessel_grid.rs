@@ -122,7 +122,10 @@ impl VesselGrid {
             return (self.start, self.start_rotation);
         }
         let w = &self.weights[self.j as usize];
-        let eta = hermite::interpolate_all(w, &self.start_eta, &self.end_eta);
+        let eta = liftsim_core::simd::widest(
+            #[inline(always)]
+            || hermite::interpolate_all(w, &self.start_eta, &self.end_eta),
+        );
         VesselState::from_eta_rotated(&eta[0], &eta[1], &eta[2])
     }
 
