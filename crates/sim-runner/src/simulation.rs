@@ -36,14 +36,15 @@ pub struct SimulationConfig {
     /// (at least `dt_s`); [`Self::output_interval_s`] gives it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub output_interval_s: Option<f64>,
-    /// Longest step of the coarse grid on which the prescribed motion (the
-    /// vessels and the sea at the payload) is evaluated, s, in
-    /// [0, [`MAX_GRID_STEP_S`]]; the steps in between interpolate it
-    /// (quintic Hermite, [`crate::engine::vessel_grid`],
-    /// [`crate::engine::sea_grid`]). The grid step is also kept within
-    /// 0.3 rad of the sea's fastest harmonic. 0 evaluates it at every
-    /// step (a reference for the interpolation; slower). Default
-    /// [`MAX_GRID_STEP_S`] (0.05).
+    /// Longest step of the coarse grid on which the sea at the payload is
+    /// evaluated, s, in [0, [`MAX_GRID_STEP_S`]]; the steps in between
+    /// interpolate it (quintic Hermite, [`crate::engine::sea_grid`]). The
+    /// vessels, interpolated in time only, are evaluated on a grid
+    /// [`crate::engine::vessel_grid::VESSEL_GRID_FACTOR`] (2) times as
+    /// long ([`crate::engine::vessel_grid`]). Both grid steps are also kept
+    /// within 0.3 rad of the sea's fastest harmonic. 0 evaluates the
+    /// prescribed motion at every step (a reference for the
+    /// interpolation; slower). Default [`MAX_GRID_STEP_S`] (0.05).
     pub prescribed_grid_step_s: f64,
     /// Depths of the payload's lowest point below the still water level,
     /// m (NED z, down), at which the wire's tension profile is recorded

@@ -3,11 +3,14 @@
 //! and the second vessel's landing point. The RK4 midpoint between two
 //! grid instants is interpolated ([`super::midpoint`]), not evaluated.
 //!
-//! The vessels and the sea are evaluated on a coarser grid of `K` steps
-//! (`EngineSetup::grid_step_s`) and interpolated on the step grid in
-//! between: the vessels by [`super::vessel_grid`], the sea at the payload
-//! by [`super::sea_grid`], whose probe moves with the payload at the
-//! coarse grid's instants ([`Prescribed::reanchor_ahead`]).
+//! The vessels and the sea are evaluated on coarser grids of `K` steps
+//! (`EngineSetup::grid_step_s` for the sea, twice that for the vessels)
+//! and interpolated on the step grid in between: the vessels by
+//! [`super::vessel_grid`], the sea at the payload by [`super::sea_grid`],
+//! whose probe moves with the payload at the coarse grid's instants
+//! ([`Prescribed::reanchor_ahead`]). The vessel's BODY -> NED rotation
+//! is computed once per step ([`Instant::vessel_body_to_ned`]) for the
+//! crane tip, the measurements and the running wheel.
 //!
 //! Each grid has one [`PhasorClock`] over the sea's frequencies
 //! ([`SeaModel::clock_omega_rad_s`]), stepping the coarse interval: a

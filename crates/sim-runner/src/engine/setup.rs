@@ -144,8 +144,9 @@ pub struct EngineSetup<M: Models> {
     pub reference: ReferencePath,
     /// Landing target for a vessel-to-vessel transfer.
     pub deck: Option<DeckTarget<M::DeckVessel>>,
-    /// Longest step of the coarse grid on which the vessels and the sea at
-    /// the payload are evaluated (and the sea's probe moves), s
+    /// Longest step of the coarse grid on which the sea at the payload is
+    /// evaluated (and the sea's probe moves), s; the vessels' grid is
+    /// [`super::vessel_grid::VESSEL_GRID_FACTOR`] times as long
     /// (`simulation.prescribed_grid_step_s`, default
     /// [`super::vessel_grid::MAX_GRID_STEP_S`]; below `dt_s`: every step
     /// evaluated).
