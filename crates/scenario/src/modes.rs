@@ -115,7 +115,9 @@ pub fn check_lengths(lengths_m: &[f64]) -> Result<(), InvalidParameter> {
     Ok(())
 }
 
-/// The modes of scenario `s` at the hanging lengths `lengths_m` (m).
+/// The modes of scenario `s` at the hanging lengths `lengths_m` (m). A
+/// payload no heavier than the water it displaces would float, not hang,
+/// fully submerged: an error naming `payload.mass_kg`.
 pub fn modes(s: &Scenario, lengths_m: &[f64]) -> Result<ModesReport, Error> {
     check_lengths(lengths_m)?;
     let tip = tip_body(s)?;
@@ -123,6 +125,19 @@ pub fn modes(s: &Scenario, lengths_m: &[f64]) -> Result<ModesReport, Error> {
     let hydro = s.payload.hydro_model(G_M_S2)?;
     let added = hydro.coefficients().added_mass_full_kg;
     let rho = s.payload.water_density_kg_m3;
+    let displaced_kg = rho * s.payload.volume_m3();
+    if s.payload.mass_kg <= displaced_kg {
+        return Err(InvalidParameter::new(
+            "payload.mass_kg",
+            s.payload.mass_kg,
+            format!(
+                "must be more than the {displaced_kg:.0} kg of water the payload displaces \
+                 ({:.2} m^3): liftsim modes hangs it fully submerged, where this one would float",
+                s.payload.volume_m3()
+            ),
+        )
+        .into());
+    }
     let input = |l: f64| ModeInput {
         hanging_length_m: l,
         tip_z_m: tip.position_m.z(),

@@ -151,6 +151,12 @@ fn bad_input_exits_2_with_one_line() {
     std::fs::write(&file, text).unwrap();
     let o = run_cli(BIN, &["modes", file.to_str().unwrap()]);
     assert_fails(&o, &["bad.toml", "wire.segments", "0", "[1, 1000]"]);
+    // The vessel-to-vessel box (10 t, 24 m^3) would float submerged.
+    let o = run_cli(BIN, &["modes", "v2v-ss4"]);
+    assert_fails(
+        &o,
+        &["payload.mass_kg", "10000", "24600 kg", "24.00 m^3", "float"],
+    );
 }
 
 /// `liftsim modes deep-template-passive --json` with `sets` and `extra`.
