@@ -127,7 +127,9 @@ pub fn controller_params(s: &Scenario, tip_rest_up_m: f64) -> ControllerParams {
 pub fn engine_setup(s: &Scenario) -> Result<(EngineSetup<Stock>, MetricsConfig), Error> {
     let sim = &s.simulation;
     let waves = s.sea.realisation()?;
-    let vessel = s.vessel.vessel(waves.components())?;
+    let v = &s.vessel;
+    let table = crate::imports::table(s, "vessel", &v.rao_file, &v.import, || v.import_table())?;
+    let vessel = v.vessel_from_table(&table, waves.components())?;
     let tip = tip_body(s)?;
     let lift = lift_system(s, &tip)?;
     let hydro = s.payload.hydro_model(G_M_S2)?;
@@ -139,8 +141,11 @@ pub fn engine_setup(s: &Scenario) -> Result<(EngineSetup<Stock>, MetricsConfig),
         Some(v) => {
             let [x, y, z] = v.landing_point_body_m()?;
             let m = s.payload.mass_kg;
+            let table = crate::imports::table(s, "second_vessel", &v.rao_file, &v.import, || {
+                v.import_table()
+            })?;
             Some(DeckTarget {
-                vessel: v.vessel(waves.components())?,
+                vessel: v.vessel_from_table(&table, waves.components())?,
                 point_body_m: Vec3::new(x, y, z),
                 contact: DeckContact {
                     stiffness_n_m: DECK_STIFFNESS_N_M,

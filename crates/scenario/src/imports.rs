@@ -9,10 +9,13 @@
 //! so `liftsim check` and `liftsim run` refuse such a scenario before it
 //! runs, with the file and line of `sea.heading_deg`.
 
+use std::path::PathBuf;
+use std::sync::Arc;
+
 use liftsim_core::InvalidParameter;
 use liftsim_core::check::fmt_number;
 use vessel_rao::options::names;
-use vessel_rao::{HEADING_TOLERANCE_DEG, ImportOptions, Provenance, RaoTable};
+use vessel_rao::{HEADING_TOLERANCE_DEG, ImportOptions, ImportedTable, Provenance, RaoTable};
 use waves::Spreading;
 use waves::realisation::DEFAULT_DIRECTIONS;
 
@@ -36,6 +39,48 @@ pub struct RaoImport {
     pub headings_deg: Vec<f64>,
     /// The covered headings in words (`the full circle`, `180 deg`, ...).
     pub covered: String,
+    /// The table, kept so that a run builds the vessel without reading
+    /// the file again ([`table`]).
+    pub table: SharedTable,
+}
+
+/// A table read once and shared, with the `rao_file` and `[*.import]`
+/// options it was read with. Its `Debug` names its size, not its values.
+#[derive(Clone, PartialEq)]
+pub struct SharedTable {
+    table: Arc<RaoTable>,
+    rao_file: Option<PathBuf>,
+    options: ImportOptions,
+}
+
+impl std::fmt::Debug for SharedTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "RaoTable({} frequencies x {} headings)",
+            self.table.omega_rad_s().len(),
+            self.table.heading_deg().len()
+        )
+    }
+}
+
+/// The RAO table of `section` (`vessel` or `second_vessel`), which names
+/// `rao_file` and `options`: the one [`import_all`] read, while the
+/// section still names the same file and options, else `read()`.
+pub(crate) fn table(
+    s: &Scenario,
+    section: &str,
+    rao_file: &Option<PathBuf>,
+    options: &ImportOptions,
+    read: impl FnOnce() -> Result<ImportedTable, vessel_rao::Error>,
+) -> Result<Arc<RaoTable>, vessel_rao::Error> {
+    let kept = s.imports.iter().find(|i| {
+        i.section == section && &i.table.rao_file == rao_file && &i.table.options == options
+    });
+    match kept {
+        Some(i) => Ok(Arc::clone(&i.table.table)),
+        None => Ok(Arc::new(read()?.table)),
+    }
 }
 
 /// Why an import failed: the file (or an option) was refused, or the sea
@@ -82,7 +127,7 @@ pub(crate) fn import_all(s: &Scenario) -> Result<Vec<RaoImport>, ImportFailure> 
         &imported.provenance.file,
     )
     .map_err(ImportFailure::Heading)?;
-    out.push(summary("vessel", imported));
+    out.push(summary("vessel", imported, &v.rao_file, &v.import));
     if let Some(v) = &s.second_vessel {
         let imported = v
             .import_table()
@@ -95,12 +140,17 @@ pub(crate) fn import_all(s: &Scenario) -> Result<Vec<RaoImport>, ImportFailure> 
             &imported.provenance.file,
         )
         .map_err(ImportFailure::Heading)?;
-        out.push(summary("second_vessel", imported));
+        out.push(summary("second_vessel", imported, &v.rao_file, &v.import));
     }
     Ok(out)
 }
 
-fn summary(section: &'static str, imported: vessel_rao::ImportedTable) -> RaoImport {
+fn summary(
+    section: &'static str,
+    imported: ImportedTable,
+    rao_file: &Option<PathBuf>,
+    options: &ImportOptions,
+) -> RaoImport {
     let t = &imported.table;
     let w = t.omega_rad_s();
     RaoImport {
@@ -110,6 +160,11 @@ fn summary(section: &'static str, imported: vessel_rao::ImportedTable) -> RaoImp
         headings_deg: t.heading_deg().to_vec(),
         covered: t.covered_description(),
         provenance: imported.provenance,
+        table: SharedTable {
+            table: Arc::new(imported.table),
+            rao_file: rao_file.clone(),
+            options: options.clone(),
+        },
     }
 }
 

@@ -42,9 +42,10 @@ pub struct Scenario {
     /// one line each (not part of the file).
     #[serde(skip)]
     pub notes: Vec<String>,
-    /// What importing the RAO files used, filled by
-    /// [`crate::load_scenario`] when it checks the files (not part of the
-    /// file).
+    /// What importing the RAO files used, and the tables, filled by
+    /// [`crate::load_scenario`] when it checks the files; the run builds
+    /// its vessels from these tables rather than reading the files again
+    /// (not part of the file).
     #[serde(skip)]
     pub imports: Vec<crate::imports::RaoImport>,
     /// One line, shown by `liftsim scenarios`. Default empty.

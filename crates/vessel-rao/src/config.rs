@@ -14,7 +14,7 @@ use liftsim_core::check::{Range, field, require_vec3};
 use liftsim_core::wave::WaveComponent;
 use serde::{Deserialize, Serialize};
 
-use crate::{Error, ImportOptions, ImportedTable, Placement, RaoVessel, import_table};
+use crate::{Error, ImportOptions, ImportedTable, Placement, RaoTable, RaoVessel, import_table};
 
 /// `[vessel]`: the crane vessel.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -112,9 +112,18 @@ impl VesselConfig {
     /// The vessel at its mean position (the NED origin) moving in the sea
     /// of `components`.
     pub fn vessel(&self, components: &[WaveComponent]) -> Result<RaoVessel, Error> {
-        let table = self.import_table()?.table;
+        self.vessel_from_table(&self.import_table()?.table, components)
+    }
+
+    /// As [`Self::vessel`] with its RAO table `table` already read (what
+    /// [`Self::import_table`] gives).
+    pub fn vessel_from_table(
+        &self,
+        table: &RaoTable,
+        components: &[WaveComponent],
+    ) -> Result<RaoVessel, Error> {
         RaoVessel::new(
-            &table,
+            table,
             components,
             Placement::new(0.0, 0.0, self.heading_deg.to_radians())?,
         )
@@ -147,10 +156,19 @@ impl SecondVesselConfig {
 
     /// The vessel at its offset, moving in the sea of `components`.
     pub fn vessel(&self, components: &[WaveComponent]) -> Result<RaoVessel, Error> {
-        let table = self.import_table()?.table;
+        self.vessel_from_table(&self.import_table()?.table, components)
+    }
+
+    /// As [`Self::vessel`] with its RAO table `table` already read (what
+    /// [`Self::import_table`] gives).
+    pub fn vessel_from_table(
+        &self,
+        table: &RaoTable,
+        components: &[WaveComponent],
+    ) -> Result<RaoVessel, Error> {
         let [n, e, _] = require_vec3("second_vessel.offset_m", self.offset_m, 1e4)?;
         RaoVessel::new(
-            &table,
+            table,
             components,
             Placement::new(n, e, self.heading_deg.to_radians())?,
         )

@@ -254,3 +254,29 @@ fn the_second_vessel_is_imported_and_checked_against_its_own_bow() {
         "{e}"
     );
 }
+
+#[test]
+fn the_run_builds_the_vessel_from_the_table_the_check_read() {
+    // The checked scenario keeps its table: the vessel builds from it with
+    // the file gone, the same vessel as from the file.
+    let dir = tempfile::tempdir().unwrap();
+    let rao = dir.path().join("vessel.json");
+    std::fs::copy(bundled_vessel("construction_vessel.json"), &rao).unwrap();
+    let c = case(225.0, "", &format!("rao_file = \"{}\"\n", rao.display()));
+    let s = load(&c, &[]).unwrap();
+    let from_file = crate::build::engine_setup(&s).unwrap().0.vessel;
+    std::fs::remove_file(&rao).unwrap();
+    let kept = crate::build::engine_setup(&s).unwrap().0.vessel;
+    let t = 12.3;
+    use liftsim_core::vessel::VesselMotion;
+    assert_eq!(kept.state_at(t), from_file.state_at(t));
+    // A section that names another file than the kept table's reads it.
+    let mut other = s.clone();
+    other.vessel.rao_file = Some(PathBuf::from(bundled_vessel("cargo_barge.json")));
+    let barge = crate::build::engine_setup(&other).unwrap().0.vessel;
+    assert_ne!(barge.state_at(t), kept.state_at(t));
+    // And a table the check did not read is read (here: gone, an error).
+    let mut unchecked = s.clone();
+    unchecked.imports.clear();
+    assert!(crate::build::engine_setup(&unchecked).is_err());
+}
