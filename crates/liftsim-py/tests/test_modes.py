@@ -202,7 +202,8 @@ def test_bad_scenarios_are_refused_as_the_cli_does(tmp_path, same_error):
 
 
 def test_a_lift_without_modes_is_refused_as_the_cli_does(same_error):
-    # A valid scenario whose payload floats on the wire: the modes refuse it.
+    # A valid scenario whose payload would float submerged: the modes
+    # refuse it, naming the payload's mass and the water it displaces.
     same_error(["modes", "v2v-ss4", "--lengths-m", "50"],
                lambda: liftsim.modes("v2v-ss4", lengths_m=[50.0]),
-               ["static_force_n.z + m g", "must pull the payload down"])
+               ["payload.mass_kg = 10000", "24600 kg", "would float"])
