@@ -163,26 +163,44 @@ impl<'a> DropColumns<'a> {
 }
 
 impl Write for DropColumns<'_> {
+    /// Passes `buf` on field by field: each run of bytes up to the next
+    /// separator (found by `memchr`) is copied whole when its field is
+    /// kept; a field may continue in the next call.
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
         self.out.clear();
-        for &b in buf {
-            if self.at_field_start && (b != b'\n' || self.field > 0) {
-                self.open_field();
+        let mut rest = buf;
+        while !rest.is_empty() {
+            let end = memchr::memchr2(b',', b'\n', rest).unwrap_or(rest.len());
+            let (text, tail) = rest.split_at(end);
+            if !text.is_empty() {
+                if self.at_field_start {
+                    self.open_field();
+                }
+                if self.keeps() {
+                    self.out.extend_from_slice(text);
+                }
             }
-            match b {
-                b',' => {
+            match tail.first() {
+                Some(b',') => {
+                    if self.at_field_start {
+                        self.open_field();
+                    }
                     self.field += 1;
                     self.at_field_start = true;
                 }
-                b'\n' => {
+                Some(_) => {
+                    // A line break; an empty last field is still a field.
+                    if self.at_field_start && self.field > 0 {
+                        self.open_field();
+                    }
                     self.out.push(b'\n');
                     self.field = 0;
                     self.kept_in_row = 0;
                     self.at_field_start = true;
                 }
-                _ if self.keeps() => self.out.push(b),
-                _ => {}
+                None => {}
             }
+            rest = tail.get(1..).unwrap_or(&[]);
         }
         self.inner.write_all(&self.out)?;
         Ok(buf.len())
@@ -282,4 +300,53 @@ fn run_files(
         }
     }
     Ok(files)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The columns of `text` less those marked in `drop`, one line at a
+    /// time (what [`DropColumns`] must give).
+    fn dropped_by_lines(text: &str, drop: &[bool]) -> String {
+        let mut out = String::new();
+        for line in text.split_inclusive('\n') {
+            let (body, nl) = line.strip_suffix('\n').map_or((line, ""), |b| (b, "\n"));
+            let kept: Vec<&str> = body
+                .split(',')
+                .enumerate()
+                .filter(|(i, _)| !drop.get(*i).copied().unwrap_or(false))
+                .map(|(_, f)| f)
+                .collect();
+            if !body.is_empty() {
+                out.push_str(&kept.join(","));
+            }
+            out.push_str(nl);
+        }
+        out
+    }
+
+    /// Fed in chunks of every size from 1 byte to the whole text, so that
+    /// fields and separators straddle the calls, the filter gives the
+    /// line-by-line result: empty fields, an empty line, a dropped first
+    /// and last column, numbers of different lengths.
+    #[test]
+    fn columns_are_dropped_whatever_the_chunks() {
+        let text = "a,b,c,d,e\n1.5,NaN,-0.25,NaN,true\n,NaN,,NaN,\n\n12345678.9,NaN,3,NaN,false\n";
+        for drop in [
+            vec![false, true, false, true, false],
+            vec![true, false, false, false, true],
+            vec![false; 5],
+        ] {
+            let want = dropped_by_lines(text, &drop);
+            for chunk in 1..=text.len() {
+                let mut sink = Vec::new();
+                let mut w = DropColumns::new(&mut sink, drop.clone());
+                for part in text.as_bytes().chunks(chunk) {
+                    w.write_all(part).unwrap();
+                }
+                assert_eq!(String::from_utf8(sink).unwrap(), want, "chunks of {chunk}");
+            }
+        }
+    }
 }
