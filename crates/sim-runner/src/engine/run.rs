@@ -360,7 +360,8 @@ impl<M: Models> Engine<M> {
             hydro_force_up_n: hydro_up,
             winch_payout_m: payout_m - self.payout0_m,
             winch_speed_m_s: payout_rate_m_s,
-            swing_angle_rad: out.swing.total_rad(),
+            // Filled when the sample is recorded (not used by the metrics).
+            swing_angle_rad: f64::NAN,
             tip_vz_up_m_s: -now.tip.velocity_m_s.z(),
             payload_vz_up_m_s: -self.lift.payload_velocity_m_s(x).z(),
             winch_accel_m_s2: out.drive.payout_accel_m_s2,
@@ -574,6 +575,7 @@ impl<M: Models> Engine<M> {
             if (record || n == self.n_steps) && samples.len() < capacity {
                 samples.push(Sample {
                     wave_at_origin_up_m: self.prescribed.wave_at_origin_up_m(),
+                    swing_angle_rad: out.swing.total_rad(),
                     ..s
                 });
             }
