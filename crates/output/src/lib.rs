@@ -275,7 +275,9 @@ pub fn write_run_result(
     files.commit()
 }
 
-/// The files of [`write_run_outputs`], rendered and not yet written.
+/// The files of [`write_run_outputs`], rendered and not yet written: the
+/// plots render on a second thread while timeseries.csv streams on this
+/// one (each file's bytes are what one thread would write).
 fn run_files(
     dir: &Path,
     samples: &[Sample],
@@ -283,21 +285,34 @@ fn run_files(
     plots: Plots,
 ) -> Result<AtomicFiles, Error> {
     let mut files = AtomicFiles::new();
-    files.stream(dir.join("timeseries.csv"), |w| {
-        write_timeseries_csv(samples, w)
+    let height_m = summary.scenario.payload.height_m();
+    let svgs = std::thread::scope(|scope| {
+        let job = (plots == Plots::Write)
+            .then(|| scope.spawn(move || plots::render_plots(samples, height_m)));
+        let csv = files.stream(dir.join("timeseries.csv"), |w| {
+            write_timeseries_csv(samples, w)
+        });
+        let svgs = match job {
+            Some(job) => job.join().unwrap_or_else(|_| {
+                Err(Error::Render {
+                    what: "plots".into(),
+                    message: "the plot renderer panicked".into(),
+                })
+            }),
+            None => Ok(Vec::new()),
+        };
+        csv.and(svgs)
     })?;
     let json = summary.to_json().map_err(|e| Error::Render {
         what: "summary.json".into(),
         message: e.to_string(),
     })?;
     files.add(dir.join("summary.json"), json.into_bytes());
-    if plots == Plots::Write {
-        for (name, svg) in plots::render_plots(samples, summary.scenario.payload.height_m())? {
-            files.add(
-                dir.join("plots").join(format!("{name}.svg")),
-                svg.into_bytes(),
-            );
-        }
+    for (name, svg) in svgs {
+        files.add(
+            dir.join("plots").join(format!("{name}.svg")),
+            svg.into_bytes(),
+        );
     }
     Ok(files)
 }
