@@ -3,11 +3,13 @@
 //! `cargo xtask results --check` compares the pages of docs/results with
 //! their CSVs; this compares the CSVs with the engine. For every
 //! `docs/results/<name>/stats.csv`, the last case of the bundled campaign
-//! `data/campaigns/<name>.toml` (its most demanding mode and sea state) is
-//! rerun with every seed, as a one-case campaign through [`sweep`], and its
-//! stats row must equal the committed one within [`REL_TOL`]. A change
-//! that moves a campaign's numbers fails here until the campaign is rerun
-//! (the recipe is in docs/results/campaigns.md).
+//! `data/campaigns/<name>.toml` whose runs all kept the wire taut (no
+//! slack event in any seed: a slack wire's snap makes the run sensitive
+//! to the last bit of any input) is rerun with every seed, as a one-case
+//! campaign through [`sweep`], and its stats row must equal the committed
+//! one within [`REL_TOL`]. A change that moves a campaign's numbers fails
+//! here until the campaign is rerun (the recipe is in
+//! docs/results/campaigns.md).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -88,7 +90,13 @@ fn committed_campaign_stats_match_the_engine() {
         let path = repo().join("data/campaigns").join(format!("{name}.toml"));
         let campaign = Campaign::load(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
         let plan = Plan::new(&campaign).unwrap();
-        let case = plan.cases.len() - 1;
+        let committed = read_rows(&dir.join("stats.csv"));
+        let case = committed
+            .iter()
+            .filter(|r| r["slack_events_max"] == "0" && r["n_failed"] == "0")
+            .filter_map(|r| r["case_index"].parse::<usize>().ok())
+            .max()
+            .unwrap_or_else(|| panic!("{name}: no case without slack"));
         let tmp = tempfile::tempdir().unwrap();
         let file = tmp.path().join(format!("{name}-case.toml"));
         std::fs::write(&file, one_case_campaign(&path, &campaign, &plan, case)).unwrap();
@@ -97,7 +105,6 @@ fn committed_campaign_stats_match_the_engine() {
         sweep(&SweepOptions::new(&file, &out), &runner).unwrap_or_else(|e| panic!("{name}: {e}"));
         let got = read_rows(&out.join("stats.csv"));
         assert_eq!(got.len(), 1, "{name}: one case");
-        let committed = read_rows(&dir.join("stats.csv"));
         let want = committed
             .iter()
             .find(|r| r["case_index"] == case.to_string())
