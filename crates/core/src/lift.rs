@@ -307,14 +307,14 @@ pub trait LiftModel {
     }
 
     /// How much further below the crane tip the payload hangs at state
-    /// `x` under the static load `load_n` (N: its weight less its
-    /// buoyancy) than under its weight in air, m: a compensator's change
-    /// of static stroke (with its re-balancing at `x`). The engine's
-    /// operator pays out by the payload's depth, so the plan's payout
-    /// takes it off. `None` (default): the load path's length does not
-    /// depend on the load beyond the wire's stretch, which the plan leaves
-    /// to the winch.
-    fn static_extension_change_m(&self, x: &Self::State, load_n: f64) -> Option<f64> {
+    /// `x` under the static load `load_n()` (N: its weight less its
+    /// buoyancy; a closure, evaluated only by a load path that needs it)
+    /// than under its weight in air, m: a compensator's change of static
+    /// stroke (with its re-balancing at `x`). The engine's operator pays
+    /// out by the payload's depth, so the plan's payout takes it off.
+    /// `None` (default): the load path's length does not depend on the
+    /// load beyond the wire's stretch, which the plan leaves to the winch.
+    fn static_extension_change_m(&self, x: &Self::State, load_n: &dyn Fn() -> f64) -> Option<f64> {
         let _ = (x, load_n);
         None
     }

@@ -534,7 +534,12 @@ impl LiftModel for CompensatedLift {
     /// The static stroke under `load_n` with the gas re-balanced as far
     /// as `x` says, less the static stroke under the weight in air (for a
     /// crown-mounted cylinder both with the sheave's weight).
-    fn static_extension_change_m(&self, x: &CompensatedState, load_n: f64) -> Option<f64> {
+    fn static_extension_change_m(
+        &self,
+        x: &CompensatedState,
+        load_n: &dyn Fn() -> f64,
+    ) -> Option<f64> {
+        let load_n = load_n();
         let g = self.lift.gravity_m_s2();
         let moving_n = match self.config().mount {
             CompensatorMount::InLine => 0.0,

@@ -263,7 +263,7 @@ impl<M: Models> Engine<M> {
     /// the payload's depth). `None` for a load path of fixed length.
     fn extension_payout_m(&self, clearance_m: f64, x: &State<M>) -> Option<f64> {
         self.lift
-            .static_extension_change_m(x, self.static_load_n(clearance_m))
+            .static_extension_change_m(x, &|| self.static_load_n(clearance_m))
             .map(|change| -change)
     }
 

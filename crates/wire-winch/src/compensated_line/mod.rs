@@ -533,7 +533,12 @@ impl LiftModel for CompensatedLine {
     /// the payout, lengthens the load path through the gas as it does
     /// through the wire's elasticity: left to the winch, as the line
     /// without a compensator leaves it.
-    fn static_extension_change_m(&self, x: &CompensatedLineState, load_n: f64) -> Option<f64> {
+    fn static_extension_change_m(
+        &self,
+        x: &CompensatedLineState,
+        load_n: &dyn Fn() -> f64,
+    ) -> Option<f64> {
+        let load_n = load_n();
         let g = self.gravity_m_s2();
         let carried = self.cyl.carried_weight_n(g);
         let [water, air] = self.carried_wire_weight_n(&x.line);
