@@ -125,6 +125,11 @@ impl Controller for CompensationController {
         }
     }
 
+    /// Only the pendulum damper reads the wire's angles.
+    fn reads_wire_angles(&self) -> bool {
+        self.pendulum.is_some()
+    }
+
     fn mode_name(&self) -> &str {
         self.law.mode().name()
     }
@@ -173,6 +178,13 @@ impl Controller for StockController {
         match self {
             Self::Plain(c) => c.mode_name(),
             Self::Predictive(c) => c.mode_name(),
+        }
+    }
+
+    fn reads_wire_angles(&self) -> bool {
+        match self {
+            Self::Plain(c) => c.reads_wire_angles(),
+            Self::Predictive(c) => c.reads_wire_angles(),
         }
     }
 }

@@ -149,4 +149,8 @@ impl<C: Controller<Report = ControlReport>> Controller for PredictiveController<
     fn mode_name(&self) -> &str {
         self.inner.mode_name()
     }
+
+    fn reads_wire_angles(&self) -> bool {
+        self.inner.reads_wire_angles()
+    }
 }

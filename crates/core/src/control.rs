@@ -175,4 +175,12 @@ pub trait Controller {
     fn stop_requested(&self) -> bool {
         false
     }
+
+    /// Whether [`Controller::update`] reads the wire's angles and their
+    /// rates (`Measurements::wire_angle_*`), asked once before the run: for
+    /// a controller that does not, the engine leaves them NaN and skips
+    /// their trigonometry. Default: `true`.
+    fn reads_wire_angles(&self) -> bool {
+        true
+    }
 }

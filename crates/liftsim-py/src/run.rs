@@ -179,6 +179,10 @@ impl liftsim_core::control::Controller for Recording<'_> {
     fn stop_requested(&self) -> bool {
         self.inner.stop_requested()
     }
+
+    fn reads_wire_angles(&self) -> bool {
+        self.inner.reads_wire_angles()
+    }
 }
 
 /// Resolves and validates a scenario as `liftsim check` does; returns

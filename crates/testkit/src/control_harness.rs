@@ -122,6 +122,10 @@ impl Controller for Recording {
     fn mode_name(&self) -> &str {
         self.inner.mode_name()
     }
+
+    fn reads_wire_angles(&self) -> bool {
+        self.inner.reads_wire_angles()
+    }
 }
 
 /// A run's engine output and the per-step controller log.

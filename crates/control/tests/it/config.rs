@@ -139,3 +139,24 @@ fn bad_values_are_named_by_their_toml_path() {
         "measurement.wave_delay_s"
     );
 }
+
+/// The stock controller reads the wire's angles only with pendulum
+/// damping (with prediction too), so the engine may skip them otherwise.
+#[test]
+fn only_pendulum_damping_reads_the_wire_angles() {
+    let built = |toml: &str| {
+        let c = parse(toml).unwrap();
+        c.validate("control").unwrap();
+        c.params(ActuatorLimits::default(), Some(25.0), Some(0.0))
+            .build(0.01)
+            .unwrap()
+    };
+    for mode in ["none", "heave", "wave-sync", "blended"] {
+        assert!(!built(&format!("mode = \"{mode}\"")).reads_wire_angles(), "{mode}");
+    }
+    let damped = "mode = \"heave\"\n[pendulum]\ndamping_ratio = 0.2\nmax_accel_m_s2 = 2.0";
+    assert!(built(damped).reads_wire_angles());
+    let predicted = format!("prediction_horizon_s = 0.5\n{damped}");
+    assert!(built(&predicted).reads_wire_angles());
+    assert!(!built("mode = \"heave\"\nprediction_horizon_s = 0.5").reads_wire_angles());
+}

@@ -82,6 +82,8 @@ pub struct Engine<M: Models> {
     lift: M::Lift,
     hydro: M::Hydro,
     controller: M::Controller,
+    /// The controller's [`Controller::reads_wire_angles`], asked once.
+    reads_wire_angles: bool,
     sensors: SensorSuite,
     reference: ReferencePath,
     payout0_m: f64,
@@ -163,6 +165,7 @@ impl<M: Models> Engine<M> {
             prescribed,
             lift: setup.lift,
             hydro: setup.hydro,
+            reads_wire_angles: setup.controller.reads_wire_angles(),
             controller: setup.controller,
             sensors: setup.sensors,
             reference: setup.reference,
@@ -285,13 +288,29 @@ impl<M: Models> Engine<M> {
         let v = self.lift.payload_velocity_m_s(x);
         let [payout_m, payout_rate_m_s] = self.lift.payout(x);
         let zeta = now.surface.elevation_up_m;
-        // Wire angles in BODY axes (payload relative to the tip).
+        // Wire angles in BODY axes (payload relative to the tip), NaN for
+        // a controller that does not read them.
         let r = now.vessel_body_to_ned.inverse();
         let d: Vec3<Body> = r.apply(p - tip.position_m);
         let dv: Vec3<Body> = r.apply(v - tip.velocity_m_s);
-        let (ax, ay) = (d.x().atan2(d.z()), d.y().atan2(d.z()));
-        let rx2 = d.x() * d.x() + d.z() * d.z();
-        let ry2 = d.y() * d.y() + d.z() * d.z();
+        let [ax, ay, ax_rate, ay_rate] = if self.reads_wire_angles {
+            let rate = |u: f64, du: f64| {
+                let r2 = u * u + d.z() * d.z();
+                if r2 > 0.0 {
+                    (du * d.z() - u * dv.z()) / r2
+                } else {
+                    0.0
+                }
+            };
+            [
+                d.x().atan2(d.z()),
+                d.y().atan2(d.z()),
+                rate(d.x(), dv.x()),
+                rate(d.y(), dv.y()),
+            ]
+        } else {
+            [f64::NAN; 4]
+        };
         let (deck_up, deck_rate, above_deck) = match &now.deck {
             Some(k) => (
                 -k.position_m.z(),
@@ -318,16 +337,8 @@ impl<M: Models> Engine<M> {
             deck_rate_up_m_s: deck_rate,
             wire_angle_x_rad: ax,
             wire_angle_y_rad: ay,
-            wire_angle_rate_x_rad_s: if rx2 > 0.0 {
-                (dv.x() * d.z() - d.x() * dv.z()) / rx2
-            } else {
-                0.0
-            },
-            wire_angle_rate_y_rad_s: if ry2 > 0.0 {
-                (dv.y() * d.z() - d.y() * dv.z()) / ry2
-            } else {
-                0.0
-            },
+            wire_angle_rate_x_rad_s: ax_rate,
+            wire_angle_rate_y_rad_s: ay_rate,
             hanging_length_m: d.norm(),
         }
     }
