@@ -152,7 +152,10 @@ fn only_pendulum_damping_reads_the_wire_angles() {
             .unwrap()
     };
     for mode in ["none", "heave", "wave-sync", "blended"] {
-        assert!(!built(&format!("mode = \"{mode}\"")).reads_wire_angles(), "{mode}");
+        assert!(
+            !built(&format!("mode = \"{mode}\"")).reads_wire_angles(),
+            "{mode}"
+        );
     }
     let damped = "mode = \"heave\"\n[pendulum]\ndamping_ratio = 0.2\nmax_accel_m_s2 = 2.0";
     assert!(built(damped).reads_wire_angles());
