@@ -37,7 +37,7 @@ use super::setup::{EngineSetup, Models};
 use super::stage::{StageEval, StepDynamics, start_tension_n};
 use crate::Error;
 use crate::metrics::{Metrics, MetricsAccumulator, MetricsConfig};
-use crate::reference::ReferencePath;
+use crate::reference::{ReferencePath, ReferencePoint};
 use crate::sample::Sample;
 
 /// What a run produces; `R` is the controller's report.
@@ -241,15 +241,18 @@ impl<M: Models> Engine<M> {
         self.n_steps
     }
 
-    /// The operator's reference at `t_s`: the plan's payout and rate; held
-    /// from `stopped_s` on (a set-down that has slackened the wire).
-    fn operator(&self, t_s: f64, stopped_s: Option<f64>) -> (OperatorReference, f64) {
+    /// The operator's reference at `t_s`, where the plan is at `now`
+    /// (`self.reference.at(t_s)`): the plan's payout and rate; held from
+    /// `stopped_s` on (a set-down that has slackened the wire).
+    fn operator(
+        &self,
+        t_s: f64,
+        now: &ReferencePoint,
+        stopped_s: Option<f64>,
+    ) -> (OperatorReference, f64) {
         let (r, rate) = match stopped_s {
             Some(ts) if t_s >= ts => (self.reference.at(ts), 0.0),
-            _ => {
-                let r = self.reference.at(t_s);
-                (r, r.rate_up_m_s)
-            }
+            _ => (*now, now.rate_up_m_s),
         };
         let op = OperatorReference {
             payout_m: self.payout0_m + (self.clearance0_m - r.clearance_m),
@@ -465,7 +468,9 @@ impl<M: Models> Engine<M> {
         for n in 0..=self.n_steps {
             let t = n as f64 * dt;
             // 1. measure and control at t.
-            let (mut op, reference_m) = self.operator(t, stopped_s);
+            // The plan at t, once per step.
+            let plan_now = self.reference.at(t);
+            let (mut op, reference_m) = self.operator(t, &plan_now, stopped_s);
             if let Some(target) = self.extension_payout_m(reference_m, &x) {
                 // Paid out no faster than the plan's fastest speed.
                 let step =
@@ -570,7 +575,7 @@ impl<M: Models> Engine<M> {
                 payout_rate_ff_rate_m_s2: if self.velocity_feedforward {
                     payout_ref_accel_m_s2
                 } else {
-                    finite_or_zero(-self.reference.at(t).accel_up_m_s2)
+                    finite_or_zero(-plan_now.accel_up_m_s2)
                 },
                 load_path_offset,
             };
@@ -601,10 +606,7 @@ impl<M: Models> Engine<M> {
                 && stopped_s.is_none()
             {
                 touched |= eval.above_seabed_m <= 0.0;
-                if touched
-                    && out.tension_n <= sd.tension_n
-                    && self.reference.at(t).phase == sd.phase
-                {
+                if touched && out.tension_n <= sd.tension_n && plan_now.phase == sd.phase {
                     stopped_s = Some(t);
                 }
             }
