@@ -129,7 +129,7 @@ pub fn engine_setup(s: &Scenario) -> Result<(EngineSetup<Stock>, MetricsConfig),
     let waves = s.sea.realisation()?;
     let v = &s.vessel;
     let table = crate::imports::table(s, "vessel", &v.rao_file, &v.import, || v.import_table())?;
-    let vessel = v.vessel_from_table(&table, waves.components())?;
+    let vessel = v.vessel(&table, waves.components())?;
     let tip = tip_body(s)?;
     let lift = lift_system(s, &tip)?;
     let hydro = s.payload.hydro_model(G_M_S2)?;
@@ -145,7 +145,7 @@ pub fn engine_setup(s: &Scenario) -> Result<(EngineSetup<Stock>, MetricsConfig),
                 v.import_table()
             })?;
             Some(DeckTarget {
-                vessel: v.vessel_from_table(&table, waves.components())?,
+                vessel: v.vessel(&table, waves.components())?,
                 point_body_m: Vec3::new(x, y, z),
                 contact: DeckContact {
                     stiffness_n_m: DECK_STIFFNESS_N_M,

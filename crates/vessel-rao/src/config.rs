@@ -110,14 +110,9 @@ impl VesselConfig {
     }
 
     /// The vessel at its mean position (the NED origin) moving in the sea
-    /// of `components`.
-    pub fn vessel(&self, components: &[WaveComponent]) -> Result<RaoVessel, Error> {
-        self.vessel_from_table(&self.import_table()?.table, components)
-    }
-
-    /// As [`Self::vessel`] with its RAO table `table` already read (what
-    /// [`Self::import_table`] gives).
-    pub fn vessel_from_table(
+    /// of `components`, with its RAO table `table` (what
+    /// [`Self::import_table`] reads).
+    pub fn vessel(
         &self,
         table: &RaoTable,
         components: &[WaveComponent],
@@ -154,14 +149,9 @@ impl SecondVesselConfig {
         import_table(&path, &self.import)
     }
 
-    /// The vessel at its offset, moving in the sea of `components`.
-    pub fn vessel(&self, components: &[WaveComponent]) -> Result<RaoVessel, Error> {
-        self.vessel_from_table(&self.import_table()?.table, components)
-    }
-
-    /// As [`Self::vessel`] with its RAO table `table` already read (what
-    /// [`Self::import_table`] gives).
-    pub fn vessel_from_table(
+    /// The vessel at its offset, moving in the sea of `components`, with
+    /// its RAO table `table` (what [`Self::import_table`] reads).
+    pub fn vessel(
         &self,
         table: &RaoTable,
         components: &[WaveComponent],

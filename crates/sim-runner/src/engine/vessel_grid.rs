@@ -62,9 +62,6 @@ pub struct VesselGrid {
     j: u32,
     start: VesselState,
     end: VesselState,
-    /// `start`'s and `end`'s BODY -> NED rotations.
-    start_rotation: Rotation<Body, Ned>,
-    end_rotation: Rotation<Body, Ned>,
     start_eta: [[f64; 6]; 3],
     end_eta: [[f64; 6]; 3],
     /// Weights at `j / K`, `j = 0 .. K`.
@@ -96,10 +93,8 @@ impl VesselGrid {
             substeps: k,
             j: 0,
             start_eta: start.eta(),
-            start_rotation: start.body_to_ned(),
             start,
             end_eta: end.eta(),
-            end_rotation: end.body_to_ned(),
             end,
             weights,
         })
@@ -110,16 +105,11 @@ impl VesselGrid {
         self.substeps
     }
 
-    /// The state at the current step.
-    pub fn state(&self) -> VesselState {
-        self.state_rotated().0
-    }
-
     /// The state at the current step and its BODY -> NED rotation
     /// ([`VesselState::body_to_ned`]).
     pub fn state_rotated(&self) -> (VesselState, Rotation<Body, Ned>) {
         if self.j == 0 {
-            return (self.start, self.start_rotation);
+            return (self.start, self.start.body_to_ned());
         }
         let w = &self.weights[self.j as usize];
         let eta = liftsim_core::simd::widest(
@@ -137,11 +127,9 @@ impl VesselGrid {
             self.j = 0;
             self.start = self.end;
             self.start_eta = self.end_eta;
-            self.start_rotation = self.end_rotation;
             self.clock.advance();
             self.end = vessel.state_on(&self.clock);
             self.end_eta = self.end.eta();
-            self.end_rotation = self.end.body_to_ned();
         }
     }
 }
@@ -200,7 +188,9 @@ mod tests {
         let steps = (300.0 / dt).round() as u32;
         for n in 0..steps {
             let t = f64::from(n) * dt;
-            let (got, want) = (grid.state(), v.state_at(t));
+            let (got, rotation) = grid.state_rotated();
+            assert_eq!(rotation, got.body_to_ned());
+            let want = v.state_at(t);
             if n % k == 0 {
                 // The grid's clock against direct trigonometry.
                 assert!((got.position_m - want.position_m).norm() < 1e-9);
